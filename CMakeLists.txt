@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(ThirdEye VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(THIRDEYE_WERROR "Treat compiler warnings as errors (CI sets this)" OFF)
+option(THIRDEYE_BUILD_TESTS "Build the tests" ON)
+option(THIRDEYE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(ThirdEyeDependencies)
+include(ThirdEyeModule)
+
+# Every module lives in src/<module>/ with its own CMakeLists.txt calling
+# te_add_module(); adding a module is adding a folder.
+file(GLOB _te_module_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/src/*)
+list(SORT _te_module_dirs)
+foreach(_dir IN LISTS _te_module_dirs)
+  if(EXISTS ${_dir}/CMakeLists.txt)
+    add_subdirectory(${_dir})
+  endif()
+endforeach()
+
+if(EXISTS ${PROJECT_SOURCE_DIR}/shaders/CMakeLists.txt)
+  add_subdirectory(shaders)
+endif()
+te_finish_modules()  # umbrella thirdeye::thirdeye
+
+if(EXISTS ${PROJECT_SOURCE_DIR}/apps/CMakeLists.txt)
+  add_subdirectory(apps)
+endif()
+
+if(THIRDEYE_BUILD_TESTS)
+  include(CTest)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+option(THIRDEYE_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+if(THIRDEYE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+if(THIRDEYE_BUILD_FUZZERS AND EXISTS ${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
+
+include(ThirdEyeInstall)

@@ -1,0 +1,111 @@
+// Schema: the parameters components declare — path, type, default, allowed
+// range or values, unit, one-line doc — and what follows from them: defaults
+// filled in, values validated, `thirdeye config --defaults` and the Markdown
+// reference docs/configuration.md.
+//
+// Each component declares its group in a free function next to its Options
+// struct, and reads the struct back from a validated ParameterList:
+//
+//   void declareInputParameters(te::Schema& s) {
+//       s.group("input", "Where frames come from");
+//       s.add("input.mode", "synthetic", "Frame source").oneOf({"camera", "video", "image", "synthetic"});
+//       s.add("input.size.width", 1920, "Requested frame width").range(16, 16384).unit("px");
+//   }
+//   InputOptions inputOptions(const te::ParameterList& pl);   // pl.get<...>() per field
+//
+// validate() reports, as te::Error, with file:line:column of the offending
+// value: an unknown key (with "did you mean 'input.mode'?" for near misses),
+// a wrong type (key, expected and found type), a value out of range or not
+// among the allowed values (listing them), or a failed custom check.
+#pragma once
+
+#include <thirdeye/config/ParameterList.hpp>
+#include <thirdeye/config/Value.hpp>
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace te {
+
+struct ParamSpec {
+    std::string path;
+    ValueType type = ValueType::Int;        // List for lists
+    ValueType elementType = ValueType::Int; // element type when type == List
+    Value defaultValue;
+    std::string doc;
+    std::string unitName;
+    std::optional<double> minValue, maxValue; // inclusive, for Int and Float (and list elements)
+    std::vector<std::string> choices;         // allowed values for String (and list elements)
+    /// Extra check: returns an error text (e.g. "must be a power of two") or nullopt.
+    std::function<std::optional<std::string>(const Value&)> check;
+    std::string checkDoc; // how the check reads in the docs
+
+    ParamSpec& range(double lo, double hi) {
+        minValue = lo;
+        maxValue = hi;
+        return *this;
+    }
+    ParamSpec& atLeast(double lo) {
+        minValue = lo;
+        return *this;
+    }
+    ParamSpec& oneOf(std::vector<std::string> values) {
+        choices = std::move(values);
+        return *this;
+    }
+    ParamSpec& unit(std::string u) {
+        unitName = std::move(u);
+        return *this;
+    }
+    ParamSpec& validate(std::function<std::optional<std::string>(const Value&)> fn,
+                        std::string description) {
+        check = std::move(fn);
+        checkDoc = std::move(description);
+        return *this;
+    }
+};
+
+class Schema {
+public:
+    /// Declares a parameter; its type is the default's type. A list default
+    /// fixes the element type from its first element; pass `elementType`
+    /// for an empty list default.
+    ParamSpec& add(std::string path, Value defaultValue, std::string doc);
+    ParamSpec& addList(std::string path, ValueType elementType, Value::List defaultValue,
+                       std::string doc);
+    /// Documents a group (shown as a heading in the reference).
+    void group(std::string path, std::string doc);
+    /// Declares that any key under `path` is accepted without a spec (for
+    /// user data such as a demo's own free-form settings).
+    void allowAnyUnder(std::string path);
+
+    const ParamSpec* find(std::string_view path) const;
+    const std::vector<ParamSpec>& params() const { return m_params; }
+    void merge(const Schema& other);
+
+    /// Adds every declared parameter missing from `pl` with its default.
+    void applyDefaults(ParameterList& pl) const;
+    /// Throws te::Error for the first problem found in `pl` (see above).
+    void validate(const ParameterList& pl) const;
+
+    /// Every parameter as commented .plf text (what `config --defaults` prints).
+    std::string defaultsText() const;
+    /// The Markdown reference (docs/configuration.md).
+    std::string markdown() const;
+
+private:
+    std::vector<ParamSpec> m_params;
+    std::vector<std::pair<std::string, std::string>> m_groups;
+    std::vector<std::string> m_open;
+};
+
+/// The usual pipeline: files in order, then "--set" overrides, validated
+/// against the schema, then defaults filled for everything not given.
+ParameterList loadConfiguration(const Schema& schema,
+                                const std::vector<std::filesystem::path>& files,
+                                const std::vector<std::string>& overrides);
+
+} // namespace te

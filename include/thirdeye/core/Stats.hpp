@@ -1,0 +1,82 @@
+// Stats: per-stage timings (input, conversion, tracking, upload, render, ...)
+// recorded every frame and summarised as median and 95th percentile.
+//
+// Each stage keeps its last `capacity` samples in a ring buffer allocated
+// when the stage is first registered, so recording on the per-frame path
+// allocates nothing. Summaries sort a copy and are for the end of a run, the
+// UI and the bench. Not thread-safe: one Stats per thread or loop.
+//
+//   te::Stats stats;
+//   auto track = stats.stage("tracking");
+//   { te::ScopedTimer t(stats, track); tracker.findMarkers(frame); }
+//   std::cout << stats.report();
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace te {
+
+/// Seconds on the monotonic clock (frame timestamps, timers).
+double nowSeconds();
+
+class Stats {
+public:
+    using StageId = std::size_t;
+
+    explicit Stats(std::size_t capacity = 8192);
+
+    /// Registers a stage (or finds it); stages keep registration order.
+    StageId stage(std::string_view name);
+    /// Records one sample, in milliseconds.
+    void add(StageId id, double ms);
+    void add(std::string_view name, double ms) { add(stage(name), ms); }
+
+    struct Summary {
+        std::string name;
+        std::size_t count = 0; // samples recorded in total
+        double median = 0, p95 = 0, mean = 0, min = 0, max = 0; // ms, over the kept samples
+    };
+    std::vector<Summary> summary() const;
+    /// The summary as an aligned text table.
+    std::string report() const;
+    void clear();
+    std::size_t stageCount() const { return m_stages.size(); }
+
+private:
+    struct Stage {
+        std::string name;
+        std::vector<double> ring;
+        std::size_t next = 0;
+        std::size_t total = 0;
+    };
+    std::size_t m_capacity;
+    std::vector<Stage> m_stages;
+};
+
+/// Adds the time between construction and destruction to a stage.
+class ScopedTimer {
+public:
+    ScopedTimer(Stats& stats, Stats::StageId id)
+        : m_stats(stats), m_id(id), m_start(std::chrono::steady_clock::now()) {}
+    ~ScopedTimer() {
+        const auto end = std::chrono::steady_clock::now();
+        m_stats.add(m_id, std::chrono::duration<double, std::milli>(end - m_start).count());
+    }
+    ScopedTimer(const ScopedTimer&) = delete;
+    ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+private:
+    Stats& m_stats;
+    Stats::StageId m_id;
+    std::chrono::steady_clock::time_point m_start;
+};
+
+/// Median and percentile of a sample (copied; `p` in [0, 100], nearest-rank
+/// with linear interpolation). Empty input gives 0.
+double percentile(std::vector<double> samples, double p);
+
+} // namespace te

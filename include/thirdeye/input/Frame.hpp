@@ -1,0 +1,77 @@
+// Frame: one image entering ThirdEye, with its pixel format, a monotonic
+// timestamp, its index in the source and — for synthetic frames — the ground
+// truth it was rendered from.
+//
+// Pixels are a cv::Mat. Packed formats use the natural Mat type (BGR: CV_8UC3,
+// BGRA/RGBA: CV_8UC4, GRAY: CV_8UC1, YUYV: CV_8UC2 of width x height). The
+// planar/semi-planar YUV formats follow OpenCV's convention: one CV_8UC1 Mat
+// of width x (height * 3 / 2), the Y plane on top, then the chroma — so
+// `size` (the image size) differs from `pixels.size()` for them.
+//
+// Ownership: a Frame owns its pixels through cv::Mat's reference count;
+// copying a Frame shares them (use clone() for a deep copy).
+#pragma once
+
+#include <thirdeye/core/CameraIntrinsics.hpp>
+
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace te {
+
+enum class PixelFormat { BGR, RGB, BGRA, RGBA, GRAY, NV21, NV12, I420, YUYV };
+
+/// "bgr", "rgb", "bgra", "rgba", "gray", "nv21", "nv12", "i420", "yuyv".
+const char* toString(PixelFormat format);
+/// Parses the names above (case-insensitive); throws te::Error listing them.
+PixelFormat pixelFormatFromString(const std::string& name);
+/// The Mat shape the format needs for an image of `size` (rows, cols, type).
+cv::Size storageSize(PixelFormat format, cv::Size size);
+int storageType(PixelFormat format);
+bool isYuv(PixelFormat format);
+
+/// What a synthetic frame was rendered from: the exact answer for the tracker.
+struct MarkerTruth {
+    int id = -1;
+    double size = 0; // side length of the black square, scene units (metres)
+    /// Marker → camera, OpenCV camera convention (x right, y down, z
+    /// forward); marker coordinates as the tracker's: origin at the marker
+    /// centre, marker in z = 0, x right, y up, z out of the marker.
+    cv::Matx44d markerToCamera = cv::Matx44d::eye();
+    cv::Vec3d rvec, tvec; // the same pose as Rodrigues vector + translation
+    /// Image corners of the black square, distorted as in the image, in
+    /// detectMarkers' order: top-left, top-right, bottom-right, bottom-left
+    /// of the marker as printed ((-s/2, s/2), (s/2, s/2), (s/2, -s/2), (-s/2, -s/2)).
+    std::array<cv::Point2f, 4> corners;
+    bool fullyVisible = false; // all four corners inside the image and not behind the camera
+};
+
+struct GroundTruth {
+    CameraIntrinsics camera;          // intrinsics + distortion used to render
+    cv::Matx44d worldToCamera = cv::Matx44d::eye(); // the table/world frame → camera
+    std::vector<MarkerTruth> markers; // every marker of the scene, visible or not
+};
+
+struct Frame {
+    cv::Mat pixels;
+    PixelFormat format = PixelFormat::BGR;
+    cv::Size size;          // image size in pixels (not the storage size for YUV)
+    double timestamp = 0;   // seconds, monotonic clock (te::nowSeconds())
+    std::int64_t index = 0; // position in the source (image index, video frame number)
+    std::string origin;     // file name, "camera 0", "synthetic" — for messages
+    std::optional<GroundTruth> truth;
+
+    bool empty() const { return pixels.empty(); }
+    Frame clone() const {
+        Frame f = *this;
+        f.pixels = pixels.clone();
+        return f;
+    }
+};
+
+} // namespace te

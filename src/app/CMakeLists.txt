@@ -1,0 +1,3 @@
+te_add_module(app
+  SOURCES Parameters.cpp
+  PUBLIC_LIBS thirdeye::config)

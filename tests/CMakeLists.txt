@@ -1,0 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Helpers every test may use (shared-data lookup, image comparison, ...).
+add_library(te_test_support STATIC support/SharedData.cpp)
+target_include_directories(te_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(te_test_support PUBLIC GTest::gtest)
+target_compile_definitions(te_test_support PRIVATE
+  THIRDEYE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+te_set_warnings(te_test_support)
+
+# te_add_test(<name> SOURCES ... LIBS ... [LABELS ...])
+# One GoogleTest executable; each TEST becomes its own CTest test.
+function(te_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} te_test_support GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE THIRDEYE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    THIRDEYE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  te_set_warnings(${name})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB _te_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*/*)
+list(SORT _te_test_dirs)
+foreach(_dir IN LISTS _te_test_dirs)
+  if(IS_DIRECTORY ${_dir} AND EXISTS ${_dir}/CMakeLists.txt)
+    add_subdirectory(${_dir})
+  endif()
+endforeach()
