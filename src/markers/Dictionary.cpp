@@ -1,5 +1,5 @@
 #include <thirdeye/core/Error.hpp>
-#include <thirdeye/tracking/Dictionary.hpp>
+#include <thirdeye/markers/Dictionary.hpp>
 
 #include <algorithm>
 #include <cctype>

@@ -1,6 +1,6 @@
 // Marker dictionaries by name: OpenCV ArUco's predefined dictionaries
 // ("DICT_4X4_50" ... "DICT_ARUCO_ORIGINAL", "DICT_APRILTAG_36h11" ...).
-// Used by the tracker, the board definitions and `thirdeye markers`.
+// Used by the synthetic input, the tracker, board definitions and `thirdeye markers`.
 #pragma once
 
 #include <opencv2/aruco.hpp>
