@@ -22,7 +22,10 @@ function(te_add_test name)
     PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-file(GLOB _te_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*/*)
+add_subdirectory(install)
+
+# tests/unit/<module>, tests/gl/<module>, tests/e2e/<topic>: each folder with a CMakeLists.txt.
+file(GLOB _te_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/* ${CMAKE_CURRENT_SOURCE_DIR}/gl/* ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*)
 list(SORT _te_test_dirs)
 foreach(_dir IN LISTS _te_test_dirs)
   if(IS_DIRECTORY ${_dir} AND EXISTS ${_dir}/CMakeLists.txt)
