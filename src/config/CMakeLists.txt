@@ -1,3 +1,13 @@
 te_add_module(config
-  SOURCES Value.cpp Lexer.cpp Parser.cpp ParameterList.cpp Schema.cpp
+  SOURCES
+    Value.cpp           # Value, scalar syntax (Scalar.hpp)
+    Lexer.cpp           # .plf tokens
+    Parser.cpp          # tokens -> tree
+    Diagnostic.cpp      # file:line:column messages with a quoted line
+    Suggest.cpp         # "did you mean" by edit distance
+    ParameterList.cpp   # the tree: load, merge, set, overrides, toPlf
+    ParameterListGet.cpp  # typed get<T>
+    Schema.cpp          # declarations, defaults, validation
+    SchemaRules.cpp     # what one parameter accepts
+    SchemaDocs.cpp      # defaultsText(), markdown()
   PUBLIC_LIBS thirdeye::core)

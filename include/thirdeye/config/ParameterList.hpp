@@ -20,8 +20,6 @@
 // the found type, and where the value was written.
 #pragma once
 
-#include <thirdeye/config/Value.hpp>
-
 #include <filesystem>
 #include <iosfwd>
 #include <map>
@@ -29,6 +27,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thirdeye/config/Value.hpp>
 #include <vector>
 
 namespace te {
@@ -62,8 +61,12 @@ public:
     bool isGroup(std::string_view path) const;
     /// Type of the node at path; throws when missing.
     ValueType typeOf(std::string_view path) const;
-    /// Where the node at path was written; throws when missing.
+    /// Where the node at path was written (the start of its name); throws
+    /// when missing.
     SourceLocation locationOf(std::string_view path) const;
+    /// The source line at `where` with a caret under the column, as error
+    /// messages show it; empty when the text is not known (code, --set).
+    std::string excerpt(const SourceLocation& where) const;
     /// The raw value at path; throws when missing or a group.
     const Value& value(std::string_view path) const;
 
@@ -96,20 +99,38 @@ public:
 
     struct Node; // defined in the implementation
 private:
-    std::unique_ptr<Node> m_root;
+    Node& root();
+    const Node& root() const;
+    void mergeTree(const Node& tree);
+
+    std::unique_ptr<Node> m_root; // null only after a move
+    // Text of every loaded file by name, to quote lines in later errors.
+    std::map<std::string, std::shared_ptr<const std::string>, std::less<>> m_sources;
 };
 
 // Explicitly instantiated in the implementation for the supported types.
-template <> int ParameterList::get<int>(std::string_view) const;
-template <> std::int64_t ParameterList::get<std::int64_t>(std::string_view) const;
-template <> float ParameterList::get<float>(std::string_view) const;
-template <> double ParameterList::get<double>(std::string_view) const;
-template <> bool ParameterList::get<bool>(std::string_view) const;
-template <> std::string ParameterList::get<std::string>(std::string_view) const;
-template <> std::vector<int> ParameterList::get<std::vector<int>>(std::string_view) const;
-template <> std::vector<float> ParameterList::get<std::vector<float>>(std::string_view) const;
-template <> std::vector<double> ParameterList::get<std::vector<double>>(std::string_view) const;
-template <> std::vector<bool> ParameterList::get<std::vector<bool>>(std::string_view) const;
+template <>
+int ParameterList::get<int>(std::string_view) const;
+template <>
+std::int64_t ParameterList::get<std::int64_t>(std::string_view) const;
+template <>
+float ParameterList::get<float>(std::string_view) const;
+template <>
+double ParameterList::get<double>(std::string_view) const;
+template <>
+bool ParameterList::get<bool>(std::string_view) const;
+template <>
+std::string ParameterList::get<std::string>(std::string_view) const;
+template <>
+std::vector<int> ParameterList::get<std::vector<int>>(std::string_view) const;
+template <>
+std::vector<std::int64_t> ParameterList::get<std::vector<std::int64_t>>(std::string_view) const;
+template <>
+std::vector<float> ParameterList::get<std::vector<float>>(std::string_view) const;
+template <>
+std::vector<double> ParameterList::get<std::vector<double>>(std::string_view) const;
+template <>
+std::vector<bool> ParameterList::get<std::vector<bool>>(std::string_view) const;
 template <>
 std::vector<std::string> ParameterList::get<std::vector<std::string>>(std::string_view) const;
 

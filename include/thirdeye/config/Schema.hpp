@@ -8,8 +8,9 @@
 //
 //   void declareInputParameters(te::Schema& s) {
 //       s.group("input", "Where frames come from");
-//       s.add("input.mode", "synthetic", "Frame source").oneOf({"camera", "video", "image", "synthetic"});
-//       s.add("input.size.width", 1920, "Requested frame width").range(16, 16384).unit("px");
+//       s.add("input.mode", "synthetic", "Frame source").oneOf({"camera", "video", "image",
+//       "synthetic"}); s.add("input.size.width", 1920, "Requested frame width").range(16,
+//       16384).unit("px");
 //   }
 //   InputOptions inputOptions(const te::ParameterList& pl);   // pl.get<...>() per field
 //
@@ -19,13 +20,12 @@
 // among the allowed values (listing them), or a failed custom check.
 #pragma once
 
-#include <thirdeye/config/ParameterList.hpp>
-#include <thirdeye/config/Value.hpp>
-
 #include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thirdeye/config/ParameterList.hpp>
+#include <thirdeye/config/Value.hpp>
 #include <vector>
 
 namespace te {
@@ -84,6 +84,10 @@ public:
 
     const ParamSpec* find(std::string_view path) const;
     const std::vector<ParamSpec>& params() const { return m_params; }
+    /// Documented groups (path, doc) in declaration order.
+    const std::vector<std::pair<std::string, std::string>>& groups() const { return m_groups; }
+    /// Paths given to allowAnyUnder().
+    const std::vector<std::string>& openGroups() const { return m_open; }
     void merge(const Schema& other);
 
     /// Adds every declared parameter missing from `pl` with its default.
@@ -97,6 +101,8 @@ public:
     std::string markdown() const;
 
 private:
+    ParamSpec& insert(ParamSpec spec);
+
     std::vector<ParamSpec> m_params;
     std::vector<std::pair<std::string, std::string>> m_groups;
     std::vector<std::string> m_open;

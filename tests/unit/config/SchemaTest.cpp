@@ -1,0 +1,3 @@
+#include <gtest/gtest.h>
+#include <thirdeye/config/Schema.hpp>
+#include <thirdeye/core/Error.hpp>
