@@ -69,10 +69,30 @@ std::string quoteLine(std::string_view text, int line, int column) {
     std::string_view content = text.substr(start, end - start);
     if (!content.empty() && content.back() == '\r')
         content.remove_suffix(1);
+    // Long lines are cut to a window around the column.
+    constexpr std::size_t kBefore = 80, kWidth = 140;
+    std::string prefix, suffix;
+    std::size_t from = 0;
+    if (content.size() > kWidth) {
+        const auto col = static_cast<std::size_t>(std::max(column, 1) - 1);
+        from = col > kBefore ? col - kBefore : 0;
+        while (from > 0 && from < content.size() &&
+               (static_cast<unsigned char>(content[from]) & 0xC0) == 0x80)
+            ++from;
+        std::size_t to = std::min(content.size(), from + kWidth);
+        while (to < content.size() && (static_cast<unsigned char>(content[to]) & 0xC0) == 0x80)
+            ++to;
+        if (from > 0)
+            prefix = "...";
+        if (to < content.size())
+            suffix = "...";
+        content = content.substr(from, to - from);
+    }
+    const int shownColumn = column - static_cast<int>(from);
     const std::string number = std::to_string(line);
     const std::string gutter(number.size(), ' ');
-    return "    " + number + " | " + printable(content) + "\n    " + gutter + " | " +
-           caretPadding(content, column) + "^";
+    return "    " + number + " | " + prefix + printable(content) + suffix + "\n    " + gutter +
+           " | " + std::string(prefix.size(), ' ') + caretPadding(content, shownColumn) + "^";
 }
 
 std::string formatAt(const SourceLocation& where, std::string_view message, std::string_view text) {

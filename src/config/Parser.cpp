@@ -57,10 +57,9 @@ private:
                 continue; // an empty statement
             case TokenKind::End:
                 if (open)
-                    fail("unterminated group '" + path + "' opened at line " +
-                             std::to_string(open->line) +
-                             ": expected '}' before the end of the file",
-                         m_tok.begin);
+                    fail("unterminated group '" + path +
+                             "': this '{' has no matching '}' before the end of the file",
+                         open->begin);
                 return;
             case TokenKind::RBrace:
                 return;
@@ -142,6 +141,11 @@ private:
             if (m_tok.kind == TokenKind::Quoted ||
                 (m_tok.kind == TokenKind::Word && !m_tok.lineBreakBefore))
                 msg += " (to mix quoted and bare text, quote the whole value)";
+            else if (!m_tok.lineBreakBefore &&
+                     (m_tok.kind == TokenKind::Equals || m_tok.kind == TokenKind::LBrace ||
+                      m_tok.kind == TokenKind::LBracket || m_tok.kind == TokenKind::RBracket))
+                msg += std::string(" (found ") + describe(m_tok.kind) +
+                       "; quote a value that contains it)";
             fail(msg, m_prevEnd);
         }
         if (Node* n = parent.child(seg)) {
