@@ -1,3 +1,3 @@
 te_add_module(markers
-  SOURCES Dictionary.cpp
-  PUBLIC_LIBS thirdeye::core opencv_core opencv_aruco)
+  SOURCES Dictionary.cpp Board.cpp
+  PUBLIC_LIBS thirdeye::core thirdeye::config opencv_core opencv_aruco)

@@ -1,0 +1,84 @@
+// Board: a planar set of markers with one common coordinate system — an
+// ArUco grid board or a ChArUco board — as the configuration describes it,
+// and the OpenCV board object that detection and drawing use.
+//
+// The tracker estimates one pose from every visible marker of the board;
+// `thirdeye markers` writes the same keys beside the sheet it prints, so a
+// printed board and the tracker agree by construction:
+//
+//   tracker = { board = { type = grid;             # none | grid | charuco
+//                         dictionary = DICT_6X6_250;
+//                         columns = 5;             # markers (grid) or squares (charuco) along x
+//                         rows = 7;                # along y
+//                         markersize = 0.04;       # marker side, metres
+//                         separation = 0.01;       # grid only: gap between markers, metres
+//                         squaresize = 0.04;       # charuco only: chessboard square side, metres
+//                         firstid = 0;             # grid only: id of the first marker
+//                       } }
+//
+//   te::BoardDefinition def = te::boardDefinition(pl);   // reads tracker.board.*
+//   te::validateBoard(def);                              // throws te::Error naming the key
+//   cv::Ptr<cv::aruco::Board> board = te::makeBoard(def);
+//
+// Board coordinates (OpenCV 4.6's layout, kept as is): origin at the bottom-
+// left corner of the marker grid (grid) or chessboard (charuco), x to the
+// right along the columns, y up along the rows (row 0, holding the first id,
+// is the top row), z out of the board towards the viewer. Units are those of
+// markersize (metres by convention). boardCentre() gives the centre of the
+// printed pattern in these coordinates; the tracker reports board poses with
+// their origin moved there (see BoardPose in tracking/MarkerInfo.hpp).
+#pragma once
+
+#include <opencv2/aruco.hpp>
+#include <opencv2/aruco/charuco.hpp>
+#include <string>
+#include <thirdeye/config/ParameterList.hpp>
+#include <thirdeye/config/Schema.hpp>
+
+namespace te {
+
+enum class BoardType { None, Grid, Charuco };
+
+/// "none", "grid", "charuco".
+const char* toString(BoardType type);
+
+struct BoardDefinition {
+    BoardType type = BoardType::None;
+    std::string dictionary = "DICT_6X6_250"; // marker dictionary by name (markers/Dictionary.hpp)
+    int columns = 5;          // markers (grid) or chessboard squares (charuco) along x
+    int rows = 7;             // along y
+    double markerSize = 0.04; // marker side (black square), metres
+    double separation = 0.01; // grid: gap between neighbouring markers, metres
+    double squareSize = 0.04; // charuco: chessboard square side, metres
+    int firstId = 0;          // grid: id of the top-left marker; ids grow along rows
+
+    /// Markers on the board: columns*rows (grid), the white squares (charuco).
+    int markerCount() const;
+    /// First and last marker id used (charuco ids start at 0).
+    int firstMarkerId() const { return type == BoardType::Grid ? firstId : 0; }
+    int lastMarkerId() const { return firstMarkerId() + markerCount() - 1; }
+    /// Width x height of the printed pattern (marker grid or chessboard), metres.
+    cv::Size2d extent() const;
+};
+
+/// Centre of the printed pattern in board coordinates (see the top of this file).
+cv::Point3d boardCentre(const BoardDefinition& def);
+
+/// Declares the keys `<prefix>.type` ... `<prefix>.firstid` (default prefix
+/// "tracker.board", which declareTrackerParameters uses).
+void declareBoardParameters(Schema& schema, const std::string& prefix = "tracker.board");
+/// Reads a board from validated parameters, then validateBoard(def, prefix).
+BoardDefinition boardDefinition(const ParameterList& pl,
+                                const std::string& prefix = "tracker.board");
+/// Throws te::Error naming `<prefix>.<key>` when the board cannot exist:
+/// unknown dictionary (listing the valid names), ids that do not fit the
+/// dictionary, a charuco marker not smaller than its square, sizes <= 0.
+/// A board of type none is always valid.
+void validateBoard(const BoardDefinition& def, const std::string& prefix = "tracker.board");
+
+/// The OpenCV board (a GridBoard or CharucoBoard) for `def`, validated first;
+/// nullptr for type none.
+cv::Ptr<cv::aruco::Board> makeBoard(const BoardDefinition& def,
+                                    const std::string& prefix = "tracker.board");
+
+} // namespace te

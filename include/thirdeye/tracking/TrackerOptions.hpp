@@ -1,0 +1,116 @@
+// TrackerOptions: every setting of the tracker (the `tracker` group of the
+// configuration), its declaration in the Schema and its reader.
+//
+//   tracker = { backend = aruco;  calibrationfile = camera.yml;  patternwidth = 0.05;
+//               aruco = { dictionary = DICT_6X6_250; cornerrefinement = subpix; }
+//               filter = { enabled = true; }   video = { enabled = true; } }
+//
+//   te::Schema s; te::declareTrackerParameters(s);
+//   te::TrackerOptions o = te::trackerOptions(pl);  // pl validated against s
+//   auto tracker = te::makeTracker(o, te::trackerCamera(o));
+//
+// Defaults and units are documented per field; docs/tracking.md says what the
+// thesis's keys (calibrationfile, patternwidth, threshold, borderwidth) map
+// to in each backend.
+#pragma once
+
+#include <string>
+#include <thirdeye/config/ParameterList.hpp>
+#include <thirdeye/config/Schema.hpp>
+#include <thirdeye/markers/Board.hpp>
+#include <thirdeye/tracking/CameraModel.hpp>
+#include <thirdeye/tracking/PoseFilter.hpp>
+#include <vector>
+
+namespace te {
+
+enum class TrackerBackend { Aruco, AprilTag };
+enum class CornerRefinement { None, Subpix, Contour, AprilTag };
+
+/// "aruco", "apriltag" / "none", "subpix", "contour", "apriltag".
+const char* toString(TrackerBackend backend);
+const char* toString(CornerRefinement method);
+
+/// OpenCV ArUco (cv::aruco::DetectorParameters; names in brackets).
+struct ArucoOptions {
+    std::string dictionary = "DICT_6X6_250";                      // te::arucoDictionary name
+    CornerRefinement cornerRefinement = CornerRefinement::Subpix; // [cornerRefinementMethod]
+    int cornerRefinementWinSize = 5; // px, half window of the sub-pixel search
+    /// ArUco3 mode [useAruco3Detection]: candidates are searched in an image
+    /// downscaled so that the smallest wanted marker is `minSideLengthCanonical`
+    /// pixels wide, then refined at full resolution.
+    bool fast = true;
+    int minSideLengthCanonical = 32; // px [minSideLengthCanonicalImg]
+    /// Smallest marker side wanted, as a fraction of the larger image side
+    /// [minMarkerLengthRatioOriginalImg]; 0.015 keeps 60 px markers at 1080p.
+    double minMarkerLengthRatio = 0.015;
+    double adaptiveThreshConstant = 7;    // grey levels [adaptiveThreshConstant]
+    int adaptiveThreshWinSizeMin = 3;     // px
+    int adaptiveThreshWinSizeMax = 23;    // px
+    int adaptiveThreshWinSizeStep = 10;   // px
+    double minMarkerPerimeterRate = 0.03; // of the larger image side
+    double errorCorrectionRate = 0.6;     // of the dictionary's correction capability
+    bool detectInverted = false;          // also white-on-black markers
+    int borderBits = 1;                   // from tracker.borderwidth (see docs/tracking.md)
+};
+
+/// AprilTag 3 (apriltag_detector_t fields in brackets).
+struct AprilTagOptions {
+    std::string family = "tag36h11"; // tag36h11, tag25h9, tag16h5, tagStandard41h12
+    double quadDecimate = 2.0;       // [quad_decimate] quads found at 1/n resolution
+    double quadSigma = 0.0;          // px [quad_sigma] Gaussian blur before segmentation
+    int threads = 1;                 // [nthreads]
+    bool refineEdges = true;         // [refine_edges] snap edges to strong gradients
+    double decodeSharpening = 0.25;  // [decode_sharpening]
+    int maxHamming = 1;              // bit errors corrected (apriltag_detector_add_family_bits)
+};
+
+struct PoseOptions {
+    /// The two IPPE solutions count as ambiguous when
+    /// error(best) / error(second) >= this ratio (0..1); then the one closer
+    /// to the previous frame's pose of the same id is chosen.
+    double ambiguityRatio = 0.6;
+};
+
+/// Video fast path: search only near the markers of the previous frame.
+struct VideoOptions {
+    bool enabled = false;
+    int fullSearchInterval = 10; // frames: search the whole frame at least this often
+    double roiMargin = 0.6;      // ROI = marker's bounding box grown by this fraction of its side
+    /// The ArUco3 minimum marker length inside an ROI is this fraction of
+    /// the smallest marker side seen there in the previous frame.
+    double minSizeFraction = 0.5;
+};
+
+struct TrackerOptions {
+    TrackerBackend backend = TrackerBackend::Aruco;
+    std::string calibrationFile; // empty: generic camera from `fov`, with a warning
+    double fov = 60.0;           // deg, horizontal, for the generic camera
+    double nearPlane = 0.01;     // projection near plane, patternwidth units
+    double farPlane = 100.0;     // projection far plane
+    double patternWidth = 0.05;  // side of a marker's black square, sets the pose units
+    int threshold = -1;          // thesis key; neither backend uses a fixed threshold
+    double borderWidth = 0.125;  // thesis key: black border / marker side
+    std::vector<int> ids;        // report only these ids (empty: all)
+    ArucoOptions aruco;
+    AprilTagOptions apriltag;
+    PoseOptions pose;
+    PoseFilterOptions filter;
+    VideoOptions video;
+    BoardDefinition board;
+};
+
+/// Declares the whole `tracker` group (and tracker.board, see Board.hpp).
+void declareTrackerParameters(Schema& schema);
+/// Reads the tracker's options from validated parameters; throws te::Error
+/// for settings that cannot work together (naming the keys).
+TrackerOptions trackerOptions(const ParameterList& pl);
+
+/// The camera from tracker.calibrationfile, or — when it is empty — a
+/// generic one from tracker.fov, with a te::logWarning saying so.
+CameraModel trackerCamera(const TrackerOptions& options);
+
+/// Every AprilTag family name the apriltag backend accepts.
+const std::vector<std::string>& aprilTagFamilyNames();
+
+} // namespace te

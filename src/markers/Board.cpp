@@ -1,0 +1,167 @@
+#include <sstream>
+#include <thirdeye/core/Error.hpp>
+#include <thirdeye/markers/Board.hpp>
+#include <thirdeye/markers/Dictionary.hpp>
+
+namespace te {
+
+const char* toString(BoardType type) {
+    switch (type) {
+    case BoardType::None:
+        return "none";
+    case BoardType::Grid:
+        return "grid";
+    case BoardType::Charuco:
+        return "charuco";
+    }
+    return "none";
+}
+
+int BoardDefinition::markerCount() const {
+    switch (type) {
+    case BoardType::None:
+        return 0;
+    case BoardType::Grid:
+        return columns * rows;
+    // OpenCV 4.6 puts a marker in every square where (x % 2) != (y % 2),
+    // counting y from the bottom row: floor(columns * rows / 2) of them.
+    case BoardType::Charuco:
+        return columns * rows / 2;
+    }
+    return 0;
+}
+
+cv::Size2d BoardDefinition::extent() const {
+    switch (type) {
+    case BoardType::None:
+        return {0, 0};
+    case BoardType::Grid:
+        return {columns * markerSize + (columns - 1) * separation,
+                rows * markerSize + (rows - 1) * separation};
+    case BoardType::Charuco:
+        return {columns * squareSize, rows * squareSize};
+    }
+    return {0, 0};
+}
+
+cv::Point3d boardCentre(const BoardDefinition& def) {
+    const cv::Size2d e = def.extent();
+    return {e.width / 2, e.height / 2, 0};
+}
+
+void declareBoardParameters(Schema& s, const std::string& p) {
+    s.group(p, "A board of markers with one pose (ArUco grid or ChArUco); `thirdeye markers` "
+               "writes these keys beside the sheet it prints");
+    s.add(p + ".type", "none", "Board kind: none, an ArUco grid board, or a ChArUco board")
+        .oneOf({"none", "grid", "charuco"});
+    s.add(p + ".dictionary", "DICT_6X6_250",
+          "Dictionary of the board's markers (must be the tracker's dictionary)")
+        .oneOf(arucoDictionaryNames());
+    s.add(p + ".columns", 5, "Markers (grid) or chessboard squares (charuco) along x")
+        .range(1, 100);
+    s.add(p + ".rows", 7, "Markers (grid) or chessboard squares (charuco) along y").range(1, 100);
+    s.add(p + ".markersize", 0.04, "Side of one marker's black square").range(1e-6, 1e6).unit("m");
+    s.add(p + ".separation", 0.01, "Grid only: gap between neighbouring markers")
+        .range(0, 1e6)
+        .unit("m");
+    s.add(p + ".squaresize", 0.04, "ChArUco only: side of one chessboard square")
+        .range(1e-6, 1e6)
+        .unit("m");
+    s.add(p + ".firstid", 0, "Grid only: id of the top-left marker; ids grow along each row")
+        .range(0, 1e6);
+}
+
+namespace {
+
+BoardType boardTypeFromString(const std::string& name, const std::string& key) {
+    if (name == "none")
+        return BoardType::None;
+    if (name == "grid")
+        return BoardType::Grid;
+    if (name == "charuco")
+        return BoardType::Charuco;
+    throw Error(key + ": unknown board type '" + name + "'; valid: none, grid, charuco");
+}
+
+} // namespace
+
+BoardDefinition boardDefinition(const ParameterList& pl, const std::string& p) {
+    BoardDefinition d;
+    d.type = boardTypeFromString(pl.get<std::string>(p + ".type"), p + ".type");
+    d.dictionary = pl.get<std::string>(p + ".dictionary");
+    d.columns = pl.get<int>(p + ".columns");
+    d.rows = pl.get<int>(p + ".rows");
+    d.markerSize = pl.get<double>(p + ".markersize");
+    d.separation = pl.get<double>(p + ".separation");
+    d.squareSize = pl.get<double>(p + ".squaresize");
+    d.firstId = pl.get<int>(p + ".firstid");
+    validateBoard(d, p);
+    return d;
+}
+
+void validateBoard(const BoardDefinition& d, const std::string& p) {
+    if (d.type == BoardType::None)
+        return;
+    cv::Ptr<cv::aruco::Dictionary> dict;
+    try {
+        dict = arucoDictionary(d.dictionary);
+    } catch (const Error& e) {
+        throw Error(p + ".dictionary: " + e.what());
+    }
+    if (d.columns < 1 || d.rows < 1)
+        throw Error(p + ".columns/" + p + ".rows: a board needs at least one column and row (got " +
+                    std::to_string(d.columns) + "x" + std::to_string(d.rows) + ")");
+    if (!(d.markerSize > 0))
+        throw Error(p + ".markersize: must be > 0");
+    if (d.type == BoardType::Grid) {
+        if (d.separation < 0)
+            throw Error(p + ".separation: must be >= 0");
+        if (d.firstId < 0)
+            throw Error(p + ".firstid: must be >= 0");
+    } else {
+        if (d.columns < 2 || d.rows < 2)
+            throw Error(p + ".columns/" + p +
+                        ".rows: a charuco board needs at least 2x2 squares (got " +
+                        std::to_string(d.columns) + "x" + std::to_string(d.rows) + ")");
+        if (!(d.squareSize > 0))
+            throw Error(p + ".squaresize: must be > 0");
+        if (d.markerSize >= d.squareSize) {
+            std::ostringstream os;
+            os << p << ".markersize: a charuco marker (" << d.markerSize
+               << ") must be smaller than its square (" << p << ".squaresize = " << d.squareSize
+               << ")";
+            throw Error(os.str());
+        }
+    }
+    const int available = dict->bytesList.rows;
+    if (d.lastMarkerId() >= available) {
+        std::ostringstream os;
+        if (d.type == BoardType::Grid) {
+            os << p << ".firstid: a " << d.columns << "x" << d.rows
+               << " grid board starting at firstid " << d.firstId << " needs ids " << d.firstId
+               << ".." << d.lastMarkerId() << ", but " << d.dictionary << " has ids 0.."
+               << available - 1 << "; lower " << p << ".firstid, use fewer " << p << ".columns/"
+               << p << ".rows, or choose a larger " << p << ".dictionary";
+        } else {
+            os << p << ".dictionary: a " << d.columns << "x" << d.rows
+               << " charuco board needs ids 0.." << d.lastMarkerId() << ", but " << d.dictionary
+               << " has ids 0.." << available - 1 << "; use fewer " << p << ".columns/" << p
+               << ".rows or a larger dictionary";
+        }
+        throw Error(os.str());
+    }
+}
+
+cv::Ptr<cv::aruco::Board> makeBoard(const BoardDefinition& d, const std::string& p) {
+    validateBoard(d, p);
+    if (d.type == BoardType::None)
+        return nullptr;
+    const auto dict = arucoDictionary(d.dictionary);
+    if (d.type == BoardType::Grid)
+        return cv::aruco::GridBoard::create(d.columns, d.rows, static_cast<float>(d.markerSize),
+                                            static_cast<float>(d.separation), dict, d.firstId);
+    return cv::aruco::CharucoBoard::create(d.columns, d.rows, static_cast<float>(d.squareSize),
+                                           static_cast<float>(d.markerSize), dict);
+}
+
+} // namespace te

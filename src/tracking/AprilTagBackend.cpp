@@ -1,0 +1,104 @@
+#include "AprilTagBackend.hpp"
+
+#include <algorithm>
+#include <apriltag/apriltag.h>
+#include <apriltag/tag16h5.h>
+#include <apriltag/tag25h9.h>
+#include <apriltag/tag36h11.h>
+#include <apriltag/tagStandard41h12.h>
+#include <cmath>
+#include <thirdeye/core/Error.hpp>
+
+namespace te {
+namespace {
+
+struct FamilyEntry {
+    const char* name;
+    apriltag_family_t* (*create)();
+    void (*destroy)(apriltag_family_t*);
+};
+
+const FamilyEntry kFamilies[] = {
+    {"tag36h11", tag36h11_create, tag36h11_destroy},
+    {"tag25h9", tag25h9_create, tag25h9_destroy},
+    {"tag16h5", tag16h5_create, tag16h5_destroy},
+    {"tagStandard41h12", tagStandard41h12_create, tagStandard41h12_destroy},
+};
+
+} // namespace
+
+const std::vector<std::string>& aprilTagFamilyNames() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n;
+        for (const auto& f : kFamilies)
+            n.emplace_back(f.name);
+        return n;
+    }();
+    return names;
+}
+
+AprilTagBackend::AprilTagBackend(const AprilTagOptions& options) : m_options(options) {
+    for (const auto& f : kFamilies) {
+        if (options.family == f.name) {
+            m_family = f.create();
+            m_destroyFamily = f.destroy;
+        }
+    }
+    if (!m_family) {
+        std::string list;
+        for (const auto& n : aprilTagFamilyNames())
+            list += (list.empty() ? "" : ", ") + n;
+        throw Error("tracker.apriltag.family: unknown AprilTag family '" + options.family +
+                    "'; valid names: " + list);
+    }
+    m_detector = apriltag_detector_create();
+    apriltag_detector_add_family_bits(m_detector, m_family, std::clamp(options.maxHamming, 0, 3));
+    m_detector->quad_decimate = static_cast<float>(std::max(1.0, options.quadDecimate));
+    m_detector->quad_sigma = static_cast<float>(options.quadSigma);
+    m_detector->nthreads = std::max(1, options.threads);
+    m_detector->refine_edges = options.refineEdges;
+    m_detector->decode_sharpening = options.decodeSharpening;
+}
+
+AprilTagBackend::~AprilTagBackend() {
+    if (m_detector)
+        apriltag_detector_destroy(m_detector);
+    if (m_family)
+        m_destroyFamily(m_family);
+}
+
+int AprilTagBackend::idCount() const {
+    return static_cast<int>(m_family->ncodes);
+}
+
+void AprilTagBackend::detect(const cv::Mat& gray, double /*minSidePx*/, cv::Point2f offset,
+                             std::vector<Detection>& out) {
+    CV_Assert(gray.type() == CV_8UC1);
+    if (gray.empty())
+        return;
+    // A view, not a copy: AprilTag only reads the pixels.
+    image_u8_t im{gray.cols, gray.rows, static_cast<int32_t>(gray.step), gray.data};
+    zarray_t* detections = apriltag_detector_detect(m_detector, &im);
+    for (int i = 0; i < zarray_size(detections); ++i) {
+        apriltag_detection_t* det = nullptr;
+        zarray_get(detections, i, &det);
+        Detection d;
+        d.id = det->id;
+        // AprilTag wraps the corners counter-clockwise from the bottom-left
+        // of its own tag image: p = BL, BR, TR, TL. OpenCV's DICT_APRILTAG_*
+        // draw the same codes turned by 180 degrees, so in OpenCV's (and the
+        // tracker's) orientation p = TR, TL, BL, BR: ArUco's corner k is
+        // p[k ^ 1] (verified in ConventionTest). AprilTag's pixel centres are
+        // at half-integers, OpenCV's at integers: subtract 0.5.
+        for (int k = 0; k < 4; ++k) {
+            const double* p = det->p[k ^ 1];
+            d.corners[static_cast<std::size_t>(k)] =
+                cv::Point2f(static_cast<float>(p[0] - 0.5) + offset.x,
+                            static_cast<float>(p[1] - 0.5) + offset.y);
+        }
+        out.push_back(d);
+    }
+    apriltag_detections_destroy(detections);
+}
+
+} // namespace te

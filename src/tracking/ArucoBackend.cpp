@@ -1,0 +1,102 @@
+#include "ArucoBackend.hpp"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+#include <thirdeye/core/Log.hpp>
+#include <thirdeye/markers/Dictionary.hpp>
+
+namespace te {
+
+cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& o) {
+    auto p = cv::aruco::DetectorParameters::create();
+    switch (o.cornerRefinement) {
+    case CornerRefinement::None:
+        p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
+        break;
+    case CornerRefinement::Subpix:
+        p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+        break;
+    case CornerRefinement::Contour:
+        p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_CONTOUR;
+        break;
+    case CornerRefinement::AprilTag:
+        p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_APRILTAG;
+        break;
+    }
+    p->cornerRefinementWinSize = o.cornerRefinementWinSize;
+    p->adaptiveThreshConstant = o.adaptiveThreshConstant;
+    p->adaptiveThreshWinSizeMin = o.adaptiveThreshWinSizeMin;
+    p->adaptiveThreshWinSizeMax = std::max(o.adaptiveThreshWinSizeMax, o.adaptiveThreshWinSizeMin);
+    p->adaptiveThreshWinSizeStep = std::max(1, o.adaptiveThreshWinSizeStep);
+    p->minMarkerPerimeterRate = o.minMarkerPerimeterRate;
+    p->errorCorrectionRate = o.errorCorrectionRate;
+    p->detectInvertedMarker = o.detectInverted;
+    p->markerBorderBits = std::max(1, o.borderBits);
+    // OpenCV 4.6 throws in ArUco3 mode unless both of these are set.
+    p->useAruco3Detection = o.fast;
+    p->minSideLengthCanonicalImg = o.minSideLengthCanonical;
+    p->minMarkerLengthRatioOriginalImg = static_cast<float>(o.minMarkerLengthRatio);
+    return p;
+}
+
+ArucoBackend::ArucoBackend(const ArucoOptions& options)
+    : m_options(options), m_dictionary(arucoDictionary(options.dictionary)),
+      m_params(arucoParameters(options)), m_roiParams(arucoParameters(options)) {
+    m_roiParams->useAruco3Detection = true;
+    // Measured on OpenCV 4.6: with useAruco3Detection every
+    // cornerRefinementMethod gives the unrefined corners. So in fast mode
+    // (and on the fast path, which uses it) the corners are refined here, at
+    // full resolution, with cornerSubPix.
+    if (options.cornerRefinement != CornerRefinement::None) {
+        m_ownSubpix = true;
+        m_subpixCriteria = cv::TermCriteria(cv::TermCriteria::MAX_ITER | cv::TermCriteria::EPS,
+                                            m_params->cornerRefinementMaxIterations,
+                                            m_params->cornerRefinementMinAccuracy);
+        if (options.fast && options.cornerRefinement != CornerRefinement::Subpix)
+            logWarning(std::string("tracker.aruco.cornerrefinement = ") +
+                       toString(options.cornerRefinement) +
+                       " is ignored by OpenCV 4.6 in ArUco3 mode (tracker.aruco.fast = true); "
+                       "corners are refined with subpix instead");
+    }
+    if (options.fast)
+        m_params->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
+    m_roiParams->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
+}
+
+void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f offset,
+                          std::vector<Detection>& out) {
+    cv::Ptr<cv::aruco::DetectorParameters> params = m_params;
+    if (minSidePx > 0) {
+        // ArUco3 finds markers down to tau_c + tau_i * max(w, h) pixels
+        // (Romero-Ramirez et al. 2018, eq. 2): choose tau_i for minSidePx.
+        const double maxDim = std::max(gray.cols, gray.rows);
+        const double ratio = (minSidePx - m_options.minSideLengthCanonical) / maxDim;
+        m_roiParams->minMarkerLengthRatioOriginalImg =
+            static_cast<float>(std::clamp(ratio, 0.0, 0.9));
+        params = m_roiParams;
+    }
+    m_corners.clear();
+    m_ids.clear();
+    cv::aruco::detectMarkers(gray, m_dictionary, m_corners, m_ids, params);
+    if (m_ownSubpix && params->useAruco3Detection) {
+        for (auto& c : m_corners) {
+            double minEdge = 1e9;
+            for (int k = 0; k < 4; ++k)
+                minEdge = std::min(minEdge, cv::norm(c[k] - c[(k + 1) % 4]));
+            // The window must stay inside the black border's neighbourhood
+            // on small markers (a border cell is side / (bits + 2)).
+            const int w = std::clamp(static_cast<int>(minEdge / 10), 2,
+                                     std::max(2, m_options.cornerRefinementWinSize));
+            cv::cornerSubPix(gray, c, cv::Size(w, w), cv::Size(-1, -1), m_subpixCriteria);
+        }
+    }
+    for (std::size_t i = 0; i < m_ids.size(); ++i) {
+        Detection d;
+        d.id = m_ids[i];
+        for (int k = 0; k < 4; ++k)
+            d.corners[k] = m_corners[i][k] + offset;
+        out.push_back(d);
+    }
+}
+
+} // namespace te

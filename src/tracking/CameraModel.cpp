@@ -1,0 +1,234 @@
+#include <cmath>
+#include <initializer_list>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/persistence.hpp>
+#include <sstream>
+#include <system_error>
+#include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/Log.hpp>
+#include <thirdeye/tracking/CameraModel.hpp>
+
+namespace te {
+namespace {
+
+std::string sizeText(cv::Size s) {
+    return std::to_string(s.width) + "x" + std::to_string(s.height);
+}
+
+// The first of `names` present in `fs`, or an empty node; `found` gets its name.
+cv::FileNode findNode(const cv::FileStorage& fs, std::initializer_list<const char*> names,
+                      std::string& found) {
+    for (const char* n : names) {
+        cv::FileNode node = fs[n];
+        if (!node.empty() && !node.isNone()) {
+            found = n;
+            return node;
+        }
+    }
+    return {};
+}
+
+cv::Mat readMatrix(const cv::FileNode& node, const std::string& what) {
+    cv::Mat m;
+    try {
+        if (node.isMap()) {
+            node >> m;
+        } else if (node.isSeq()) { // a plain list of numbers
+            std::vector<double> v;
+            node >> v;
+            m = cv::Mat(v, true).reshape(1, 1);
+        }
+    } catch (const cv::Exception& e) {
+        throw Error(what + " is not a matrix (" + e.msg + ")");
+    }
+    if (m.empty())
+        throw Error(what + " is not a matrix (expected !!opencv-matrix or a list)");
+    m.convertTo(m, CV_64F);
+    return m;
+}
+
+} // namespace
+
+CameraModel::CameraModel() : CameraModel(fromFieldOfView(60.0, {640, 480})) {}
+
+CameraModel::CameraModel(CameraIntrinsics intrinsics, std::string origin)
+    : m_intrinsics(std::move(intrinsics)), m_origin(std::move(origin)) {
+    if (m_intrinsics.distortion.empty())
+        m_intrinsics.distortion = cv::Mat::zeros(1, 5, CV_64F);
+}
+
+CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::string& key) {
+    const std::string where = key + ": '" + file.string() + "'";
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec))
+        throw Error(where +
+                    ": no such file; give the path of an OpenCV calibration file "
+                    "(camera_matrix, distortion_coefficients) or leave " +
+                    key + " empty to use a generic camera");
+    if (std::filesystem::is_directory(file, ec))
+        throw Error(where + ": is a directory, not a calibration file");
+
+    cv::FileStorage fs;
+    try {
+        if (!fs.open(file.string(), cv::FileStorage::READ))
+            throw Error(where + ": cannot be read as an OpenCV FileStorage file (XML or YAML)");
+    } catch (const cv::Exception& e) {
+        throw Error(where + ": malformed calibration file (OpenCV: " + e.msg + ")");
+    }
+
+    CameraIntrinsics in;
+    std::string name;
+    cv::FileNode kNode = findNode(fs, {"camera_matrix", "K", "cameraMatrix"}, name);
+    if (kNode.empty())
+        throw Error(where + ": missing node 'camera_matrix' (also accepted: 'K', 'cameraMatrix')");
+    cv::Mat k = readMatrix(kNode, where + ": node '" + name + "'");
+    if (k.total() != 9)
+        throw Error(where + ": node '" + name + "' must be a 3x3 matrix (has " +
+                    std::to_string(k.total()) + " values)");
+    k = k.reshape(1, 3);
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+            in.K(r, c) = k.at<double>(r, c);
+    if (!(in.fx() > 0) || !(in.fy() > 0) || std::abs(in.K(2, 2) - 1.0) > 1e-9 || in.K(1, 0) != 0 ||
+        in.K(2, 0) != 0 || in.K(2, 1) != 0)
+        throw Error(
+            where + ": node '" + name +
+            "' is not a camera matrix (expected fx s cx / 0 fy cy / 0 0 1 with fx, fy > 0)");
+
+    std::string dname;
+    cv::FileNode dNode = findNode(fs, {"distortion_coefficients", "D", "distCoeffs"}, dname);
+    if (dNode.empty()) {
+        logWarning(where + ": no node 'distortion_coefficients' (or 'D'); assuming no lens "
+                           "distortion");
+        in.distortion = cv::Mat::zeros(1, 5, CV_64F);
+    } else {
+        cv::Mat d = readMatrix(dNode, where + ": node '" + dname + "'");
+        const std::size_t n = d.total();
+        if (n != 4 && n != 5 && n != 8 && n != 12 && n != 14)
+            throw Error(where + ": node '" + dname + "' has " + std::to_string(n) +
+                        " values; OpenCV's distortion model takes 4, 5, 8, 12 or 14");
+        in.distortion = d.reshape(1, 1).clone();
+    }
+
+    cv::FileNode w = fs["image_width"], h = fs["image_height"];
+    if (!w.empty() && !h.empty() && !w.isNone() && !h.isNone()) {
+        if (!w.isInt() || !h.isInt() || static_cast<int>(w) <= 0 || static_cast<int>(h) <= 0)
+            throw Error(where + ": nodes 'image_width'/'image_height' must be positive integers");
+        in.imageSize = {static_cast<int>(w), static_cast<int>(h)};
+    } else if (!w.empty() || !h.empty()) {
+        throw Error(where + ": has only one of 'image_width' and 'image_height'");
+    }
+    return CameraModel(std::move(in), file.string());
+}
+
+CameraModel CameraModel::fromFieldOfView(double horizontalFovDeg, cv::Size size) {
+    if (!(horizontalFovDeg > 0 && horizontalFovDeg < 180))
+        throw Error("camera field of view must be in (0, 180) degrees, got " +
+                    std::to_string(horizontalFovDeg));
+    if (size.width <= 0 || size.height <= 0)
+        throw Error("camera image size must be positive, got " + sizeText(size));
+    CameraIntrinsics in;
+    const double f = 0.5 * size.width / std::tan(0.5 * horizontalFovDeg * CV_PI / 180.0);
+    in.K = cv::Matx33d(f, 0, 0.5 * (size.width - 1), 0, f, 0.5 * (size.height - 1), 0, 0, 1);
+    in.distortion = cv::Mat::zeros(1, 5, CV_64F);
+    in.imageSize = size;
+    std::ostringstream os;
+    os << "generic camera, " << horizontalFovDeg << " deg horizontal field of view";
+    CameraModel m(std::move(in), os.str());
+    m.m_generic = true;
+    m.m_fovDeg = horizontalFovDeg;
+    return m;
+}
+
+bool CameraModel::hasDistortion() const {
+    return cv::countNonZero(m_intrinsics.distortion) > 0;
+}
+
+CameraModel CameraModel::scaledTo(cv::Size size) const {
+    if (size.width <= 0 || size.height <= 0)
+        throw Error("camera model: cannot scale to an empty image size " + sizeText(size));
+    if (m_generic)
+        return fromFieldOfView(m_fovDeg, size);
+    CameraModel out = *this;
+    out.m_intrinsics.distortion = m_intrinsics.distortion.clone();
+    const cv::Size from = m_intrinsics.imageSize;
+    if (from.width <= 0 || from.height <= 0) {
+        logWarning("tracker: calibration '" + m_origin +
+                   "' has no image_width/image_height; assuming it was made at the frame size " +
+                   sizeText(size) + " (no scaling)");
+        out.m_intrinsics.imageSize = size;
+        return out;
+    }
+    if (from == size)
+        return out;
+    const double sx = static_cast<double>(size.width) / from.width;
+    const double sy = static_cast<double>(size.height) / from.height;
+    if (std::abs(sx / sy - 1.0) > 0.01)
+        logWarning("tracker: calibration '" + m_origin + "' was made at " + sizeText(from) +
+                   " but frames are " + sizeText(size) +
+                   " (another aspect ratio); scaling each axis separately, which is only right "
+                   "if the frames are resized, not cropped");
+    cv::Matx33d& K = out.m_intrinsics.K;
+    // Scale about pixel edges: OpenCV's pixel centres sit at integers, so the
+    // image spans [-0.5, w - 0.5].
+    K(0, 0) *= sx;
+    K(0, 1) *= sx;
+    K(0, 2) = (K(0, 2) + 0.5) * sx - 0.5;
+    K(1, 1) *= sy;
+    K(1, 2) = (K(1, 2) + 0.5) * sy - 0.5;
+    out.m_intrinsics.imageSize = size;
+    return out;
+}
+
+glm::mat4 CameraModel::projectionMatrix(double n, double f) const {
+    if (!(n > 0) || !(f > n))
+        throw Error("camera model: projection needs 0 < near < far, got near " + std::to_string(n) +
+                    ", far " + std::to_string(f));
+    const cv::Size sz = m_intrinsics.imageSize;
+    if (sz.width <= 0 || sz.height <= 0)
+        throw Error("camera model '" + m_origin +
+                    "': projection needs an image size; call scaledTo(frame size) first");
+    const double w = sz.width, h = sz.height;
+    const cv::Matx33d& K = m_intrinsics.K;
+    // OpenGL camera (X, Y, Z) = OpenCV camera (X, -Y, -Z). Pixel u of OpenCV
+    // is at window x = u + 0.5; v at window y = h - (v + 0.5).
+    glm::mat4 P(0.0f); // column-major: P[col][row]
+    P[0][0] = static_cast<float>(2.0 * K(0, 0) / w);
+    P[1][0] = static_cast<float>(-2.0 * K(0, 1) / w);
+    P[2][0] = static_cast<float>(1.0 - 2.0 * (K(0, 2) + 0.5) / w);
+    P[1][1] = static_cast<float>(2.0 * K(1, 1) / h);
+    P[2][1] = static_cast<float>(2.0 * (K(1, 2) + 0.5) / h - 1.0);
+    P[2][2] = static_cast<float>(-(f + n) / (f - n));
+    P[3][2] = static_cast<float>(-2.0 * f * n / (f - n));
+    P[2][3] = -1.0f;
+    return P;
+}
+
+void CameraModel::undistortMaps(cv::Mat& map1, cv::Mat& map2, int map1Type) const {
+    const cv::Size sz = m_intrinsics.imageSize;
+    if (sz.width <= 0 || sz.height <= 0)
+        throw Error("camera model '" + m_origin +
+                    "': undistortion needs an image size; call scaledTo(frame size) first");
+    cv::initUndistortRectifyMap(cv::Mat(m_intrinsics.K), m_intrinsics.distortion, cv::noArray(),
+                                cv::Mat(m_intrinsics.K), sz, map1Type, map1, map2);
+}
+
+void CameraModel::undistortPoints(const std::vector<cv::Point2f>& distorted,
+                                  std::vector<cv::Point2f>& undistorted) const {
+    if (distorted.empty()) {
+        undistorted.clear();
+        return;
+    }
+    cv::undistortPoints(distorted, undistorted, cv::Mat(m_intrinsics.K), m_intrinsics.distortion,
+                        cv::noArray(), cv::Mat(m_intrinsics.K));
+}
+
+cv::Point2d CameraModel::project(const cv::Point3d& p) const {
+    std::vector<cv::Point3d> in{p};
+    std::vector<cv::Point2d> out;
+    cv::projectPoints(in, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cv::Mat(m_intrinsics.K),
+                      m_intrinsics.distortion, out);
+    return out[0];
+}
+
+} // namespace te

@@ -1,0 +1,34 @@
+// MarkerDetector: the backend interface behind the tracker — finds marker
+// ids and their four image corners in a grey image, nothing else (poses,
+// time and boards are the tracker's business). Private to src/tracking.
+#pragma once
+
+#include <array>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace te {
+
+struct Detection {
+    int id = -1;
+    /// Top-left, top-right, bottom-right, bottom-left of the marker as
+    /// printed, OpenCV pixel convention (centre of the top-left pixel at 0, 0).
+    std::array<cv::Point2f, 4> corners{};
+};
+
+class MarkerDetector {
+public:
+    virtual ~MarkerDetector() = default;
+    /// Appends the markers found in `gray` (CV_8UC1, possibly a view into a
+    /// larger image) to `out`, with `offset` added to every corner so that
+    /// corners are in the coordinates of the full frame. `minSidePx` > 0 says
+    /// that markers with sides shorter than that need not be found (the video
+    /// fast path's hint; a backend may use it to work at lower resolution).
+    virtual void detect(const cv::Mat& gray, double minSidePx, cv::Point2f offset,
+                        std::vector<Detection>& out) = 0;
+    /// Number of ids the backend can report (dictionary / family size).
+    virtual int idCount() const = 0;
+};
+
+} // namespace te

@@ -1,0 +1,526 @@
+#include "MarkerTracker.hpp"
+
+#include "AprilTagBackend.hpp"
+#include "ArucoBackend.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/Log.hpp>
+#include <thirdeye/markers/Dictionary.hpp>
+#include <thirdeye/tracking/Pose.hpp>
+
+namespace te {
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string typeName(int type) {
+    const int depth = CV_MAT_DEPTH(type), cn = CV_MAT_CN(type);
+    const char* d = depth == CV_8U ? "8U" : depth == CV_16U ? "16U" : depth == CV_32F ? "32F" : "?";
+    return std::string("CV_") + d + "C" + std::to_string(cn);
+}
+
+// Frame layout facts (as Frame.hpp documents them), kept here so that the
+// tracker checks frames without depending on the input module's sources.
+bool isPlanarYuv(PixelFormat f) {
+    return f == PixelFormat::NV21 || f == PixelFormat::NV12 || f == PixelFormat::I420;
+}
+
+int pixelType(PixelFormat f) {
+    switch (f) {
+    case PixelFormat::BGR:
+    case PixelFormat::RGB:
+        return CV_8UC3;
+    case PixelFormat::BGRA:
+    case PixelFormat::RGBA:
+        return CV_8UC4;
+    case PixelFormat::YUYV:
+        return CV_8UC2;
+    default:
+        return CV_8UC1;
+    }
+}
+
+const char* formatName(PixelFormat f) {
+    switch (f) {
+    case PixelFormat::BGR:
+        return "bgr";
+    case PixelFormat::RGB:
+        return "rgb";
+    case PixelFormat::BGRA:
+        return "bgra";
+    case PixelFormat::RGBA:
+        return "rgba";
+    case PixelFormat::GRAY:
+        return "gray";
+    case PixelFormat::NV21:
+        return "nv21";
+    case PixelFormat::NV12:
+        return "nv12";
+    case PixelFormat::I420:
+        return "i420";
+    case PixelFormat::YUYV:
+        return "yuyv";
+    }
+    return "?";
+}
+
+cv::Size pixelStorage(PixelFormat f, cv::Size size) {
+    return isPlanarYuv(f) ? cv::Size(size.width, size.height * 3 / 2) : size;
+}
+
+// The image size a frame describes, also for hand-made frames without `size`.
+cv::Size imageSizeOf(const Frame& f) {
+    if (f.size.width > 0 && f.size.height > 0)
+        return f.size;
+    if (isPlanarYuv(f.format))
+        return {f.pixels.cols, f.pixels.rows * 2 / 3};
+    return f.pixels.size();
+}
+
+// The apriltag family a DICT_APRILTAG_* board dictionary must match.
+const char* aprilTagDictionaryFor(const std::string& family) {
+    if (family == "tag36h11")
+        return "DICT_APRILTAG_36h11";
+    if (family == "tag25h9")
+        return "DICT_APRILTAG_25h9";
+    if (family == "tag16h5")
+        return "DICT_APRILTAG_16h5";
+    return nullptr;
+}
+
+} // namespace
+
+MarkerTracker::MarkerTracker(const TrackerOptions& options, CameraModel camera,
+                             std::unique_ptr<MarkerDetector> detector)
+    : m_options(options), m_baseCamera(std::move(camera)), m_camera(m_baseCamera),
+      m_detector(std::move(detector)), m_boardFilter(options.filter) {
+    if (!(options.patternWidth > 0))
+        throw Error("tracker.patternwidth: must be > 0 (the side of a marker's black square)");
+    if (options.board.type != BoardType::None) {
+        const BoardDefinition& b = options.board;
+        if (options.backend == TrackerBackend::Aruco) {
+            if (arucoDictionaryId(b.dictionary) != arucoDictionaryId(options.aruco.dictionary))
+                throw Error("tracker.board.dictionary (" + b.dictionary +
+                            ") differs from tracker.aruco.dictionary (" + options.aruco.dictionary +
+                            "): the tracker detects one dictionary; set both to the same name");
+        } else {
+            const char* want = aprilTagDictionaryFor(options.apriltag.family);
+            if (!want)
+                throw Error("tracker.board: boards are not available with AprilTag family " +
+                            options.apriltag.family +
+                            " (no OpenCV dictionary); use tag36h11, tag25h9 or tag16h5");
+            if (arucoDictionaryId(b.dictionary) != arucoDictionaryId(want))
+                throw Error(std::string("tracker.board.dictionary (") + b.dictionary +
+                            ") does not match tracker.apriltag.family (" + options.apriltag.family +
+                            "): set it to " + want);
+        }
+        m_board = makeBoard(b, "tracker.board");
+        // cv::aruco::Board has no virtual functions in OpenCV 4.6: no dynamic_cast;
+        // makeBoard made a CharucoBoard for this type.
+        if (b.type == BoardType::Charuco)
+            m_charuco = m_board.staticCast<cv::aruco::CharucoBoard>();
+        m_boardCentre = boardCentre(b);
+        m_isBoardId.assign(static_cast<std::size_t>(std::max(m_detector->idCount(), 1)), 0);
+        for (int id : m_board->ids)
+            if (id >= 0 && id < static_cast<int>(m_isBoardId.size()))
+                m_isBoardId[static_cast<std::size_t>(id)] = 1;
+    }
+    for (int id : options.ids)
+        if (id < 0 || id >= m_detector->idCount())
+            throw Error("tracker.ids: id " + std::to_string(id) + " does not exist in " +
+                        (options.backend == TrackerBackend::Aruco ? options.aruco.dictionary
+                                                                  : options.apriltag.family) +
+                        " (ids 0.." + std::to_string(m_detector->idCount() - 1) + ")");
+    updateCamera(m_baseCamera.imageSize().width > 0 ? m_baseCamera.imageSize()
+                                                    : cv::Size(640, 480));
+}
+
+void MarkerTracker::reset() {
+    m_tracks.clear();
+    m_boardSeenBefore = false;
+    m_boardLastSeen = -1000000;
+    m_boardFilter.reset();
+    m_forceFull = true;
+    m_sinceFull = 0;
+}
+
+glm::mat4 MarkerTracker::projectionMatrix() const {
+    return m_camera.projectionMatrix(m_options.nearPlane, m_options.farPlane);
+}
+
+void MarkerTracker::updateCamera(cv::Size size) {
+    m_camera = m_baseCamera.scaledTo(size);
+    m_K = cv::Mat(m_camera.intrinsics().K).clone();
+    m_D = m_camera.intrinsics().distortion.clone();
+}
+
+const cv::Mat& MarkerTracker::grayOf(const Frame& f, cv::Size size) {
+    const int want = pixelType(f.format);
+    if (f.pixels.type() != want)
+        throw Error("tracker: frame " + std::to_string(f.index) + " of '" + f.origin +
+                    "' says format " + formatName(f.format) + " but its pixels are " +
+                    typeName(f.pixels.type()) + " (expected " + typeName(want) + ")");
+    const cv::Size storage = pixelStorage(f.format, size);
+    if (f.pixels.cols != storage.width || f.pixels.rows != storage.height)
+        throw Error("tracker: frame " + std::to_string(f.index) + " of '" + f.origin + "' (" +
+                    formatName(f.format) + ", " + std::to_string(size.width) + "x" +
+                    std::to_string(size.height) + ") has pixels of " +
+                    std::to_string(f.pixels.cols) + "x" + std::to_string(f.pixels.rows) +
+                    ", expected " + std::to_string(storage.width) + "x" +
+                    std::to_string(storage.height));
+    switch (f.format) {
+    case PixelFormat::GRAY:
+        return f.pixels;
+    case PixelFormat::NV21:
+    case PixelFormat::NV12:
+    case PixelFormat::I420:
+        // The luma plane is on top: detection needs nothing else.
+        m_grayView = f.pixels.rowRange(0, size.height);
+        return m_grayView;
+    case PixelFormat::YUYV:
+        cv::cvtColor(f.pixels, m_grayBuffer, cv::COLOR_YUV2GRAY_YUY2);
+        break;
+    case PixelFormat::BGR:
+        cv::cvtColor(f.pixels, m_grayBuffer, cv::COLOR_BGR2GRAY);
+        break;
+    case PixelFormat::RGB:
+        cv::cvtColor(f.pixels, m_grayBuffer, cv::COLOR_RGB2GRAY);
+        break;
+    case PixelFormat::BGRA:
+        cv::cvtColor(f.pixels, m_grayBuffer, cv::COLOR_BGRA2GRAY);
+        break;
+    case PixelFormat::RGBA:
+        cv::cvtColor(f.pixels, m_grayBuffer, cv::COLOR_RGBA2GRAY);
+        break;
+    }
+    return m_grayBuffer;
+}
+
+MarkerTracker::Track& MarkerTracker::trackFor(int id) {
+    for (Track& t : m_tracks)
+        if (t.id == id)
+            return t;
+    Track t;
+    t.id = id;
+    t.filter = OneEuroPoseFilter(m_options.filter);
+    m_tracks.push_back(t);
+    return m_tracks.back();
+}
+
+bool MarkerTracker::reported(int id) const {
+    return m_options.ids.empty() ||
+           std::find(m_options.ids.begin(), m_options.ids.end(), id) != m_options.ids.end();
+}
+
+const TrackingResult& MarkerTracker::track(const Frame& frame) {
+    ++m_frameCount;
+    m_result.frameIndex = frame.index;
+    m_result.markers.clear();
+    m_result.board = BoardPose{};
+    m_result.detectMs = m_result.poseMs = 0;
+    m_result.fullSearch = true;
+    if (frame.empty()) {
+        // End of a stream or a dropped frame: nothing to find, and the next
+        // frame cannot rely on this one.
+        m_forceFull = true;
+        return m_result;
+    }
+    const cv::Size size = imageSizeOf(frame);
+    if (size != m_camera.imageSize())
+        updateCamera(size);
+    const cv::Mat& gray = grayOf(frame, size);
+
+    // Full search, or only near the markers of the previous frame.
+    bool haveRecent = false;
+    for (const Track& t : m_tracks)
+        haveRecent = haveRecent || t.lastSeen == m_frameCount - 1;
+    bool full = !m_options.video.enabled || m_forceFull || !haveRecent;
+    if (!full && ++m_sinceFull >= m_options.video.fullSearchInterval)
+        full = true;
+    if (full)
+        m_sinceFull = 0;
+    m_forceFull = false;
+    m_result.fullSearch = full;
+
+    const auto t0 = std::chrono::steady_clock::now();
+    detect(gray, full);
+    m_result.detectMs = msSince(t0);
+
+    const auto t1 = std::chrono::steady_clock::now();
+    int expected = 0;
+    if (!full)
+        for (const Track& t : m_tracks)
+            expected += t.lastSeen == m_frameCount - 1 ? 1 : 0;
+    for (const Detection& d : m_detections) {
+        if (!reported(d.id)) {
+            // Not reported, but followed, so the fast path still searches
+            // near it (it may be part of the board).
+            Track& t = trackFor(d.id);
+            t.corners = d.corners;
+            t.lastSeen = m_frameCount;
+            continue;
+        }
+        m_result.markers.emplace_back();
+        estimateMarker(d, frame.timestamp, m_result.markers.back());
+    }
+    if (m_board)
+        estimateBoard(gray, frame.timestamp);
+    m_result.poseMs = msSince(t1);
+
+    // A marker lost on the fast path may have moved out of its region:
+    // search the whole next frame.
+    if (!full) {
+        int found = 0;
+        for (const Track& t : m_tracks)
+            found += t.lastSeen == m_frameCount ? 1 : 0;
+        if (found < expected)
+            m_forceFull = true;
+    }
+    return m_result;
+}
+
+void MarkerTracker::detect(const cv::Mat& gray, bool full) {
+    m_detections.clear();
+    if (full) {
+        m_detector->detect(gray, 0.0, {0, 0}, m_detections);
+        return;
+    }
+    const cv::Rect image(0, 0, gray.cols, gray.rows);
+    m_rois.clear();
+    for (const Track& t : m_tracks) {
+        if (t.lastSeen != m_frameCount - 1)
+            continue;
+        float minEdge = 1e9f, maxEdge = 0;
+        for (int k = 0; k < 4; ++k) {
+            const float e = static_cast<float>(cv::norm(t.corners[k] - t.corners[(k + 1) % 4]));
+            minEdge = std::min(minEdge, e);
+            maxEdge = std::max(maxEdge, e);
+        }
+        cv::Rect2f box =
+            cv::boundingRect(std::vector<cv::Point2f>(t.corners.begin(), t.corners.end()));
+        const float m = static_cast<float>(m_options.video.roiMargin) * maxEdge + 4.0f;
+        cv::Rect r(cvFloor(box.x - m), cvFloor(box.y - m), cvCeil(box.width + 2 * m),
+                   cvCeil(box.height + 2 * m));
+        r &= image;
+        if (r.area() <= 0)
+            continue;
+        m_rois.push_back({r, m_options.video.minSizeFraction * minEdge});
+    }
+    // Merge overlapping regions so that no marker is found twice.
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (std::size_t i = 0; i < m_rois.size() && !merged; ++i)
+            for (std::size_t j = i + 1; j < m_rois.size() && !merged; ++j)
+                if ((m_rois[i].rect & m_rois[j].rect).area() > 0) {
+                    m_rois[i].rect |= m_rois[j].rect;
+                    m_rois[i].minSide = std::min(m_rois[i].minSide, m_rois[j].minSide);
+                    m_rois.erase(m_rois.begin() + static_cast<std::ptrdiff_t>(j));
+                    merged = true;
+                }
+    }
+    for (const Roi& r : m_rois)
+        m_detector->detect(gray(r.rect), r.minSide, cv::Point2f(r.rect.tl()), m_detections);
+}
+
+int MarkerTracker::solvePlanar(int flags, std::array<PoseSolution, 2>& out) {
+    m_rvecs.clear();
+    m_tvecs.clear();
+    int n = 0;
+    try {
+        n = cv::solvePnPGeneric(m_obj, m_img, m_K, m_D, m_rvecs, m_tvecs, false,
+                                static_cast<cv::SolvePnPMethod>(flags));
+    } catch (const cv::Exception&) {
+        return 0; // degenerate corners (e.g. collapsed quad): no pose
+    }
+    n = std::min(n, 2);
+    for (int i = 0; i < n; ++i) {
+        PoseSolution& s = out[static_cast<std::size_t>(i)];
+        s.rvec = cv::Vec3d(m_rvecs[static_cast<std::size_t>(i)].reshape(1, 3));
+        s.tvec = cv::Vec3d(m_tvecs[static_cast<std::size_t>(i)].reshape(1, 3));
+        cv::projectPoints(m_obj, s.rvec, s.tvec, m_K, m_D, m_projected);
+        double sum = 0;
+        for (std::size_t k = 0; k < m_img.size(); ++k) {
+            const cv::Point2f e = m_projected[k] - m_img[k];
+            sum += e.dot(e);
+        }
+        s.reprojectionError = std::sqrt(sum / static_cast<double>(m_img.size()));
+    }
+    if (n == 2 && out[1].reprojectionError < out[0].reprojectionError)
+        std::swap(out[0], out[1]);
+    return n;
+}
+
+int MarkerTracker::choose(const std::array<PoseSolution, 2>& s, int count, bool havePrevious,
+                          const cv::Vec3d& previousRvec, bool& ambiguous) const {
+    ambiguous = false;
+    if (count < 2)
+        return 0;
+    const double e0 = s[0].reprojectionError, e1 = s[1].reprojectionError;
+    ambiguous = e1 <= 1e-12 || e0 / e1 >= m_options.pose.ambiguityRatio;
+    if (!ambiguous || !havePrevious)
+        return 0;
+    // Keep the solution that continues the previous pose: a marker seen
+    // head-on must not flip between its two mirror poses.
+    return rotationAngleDeg(s[1].rvec, previousRvec) < rotationAngleDeg(s[0].rvec, previousRvec)
+               ? 1
+               : 0;
+}
+
+void MarkerTracker::estimateMarker(const Detection& d, double timestamp, MarkerInfo& m) {
+    m.id = d.id;
+    m.corners = d.corners;
+    // Centre: intersection of the diagonals 0-2 and 1-3 (the projective centre).
+    {
+        const cv::Point2f p = d.corners[0], r = d.corners[2] - d.corners[0];
+        const cv::Point2f q = d.corners[1], s = d.corners[3] - d.corners[1];
+        const float den = r.x * s.y - r.y * s.x;
+        if (std::abs(den) > 1e-9f) {
+            const cv::Point2f qp = q - p;
+            const float t = (qp.x * s.y - qp.y * s.x) / den;
+            m.center = p + t * r;
+        } else {
+            m.center = (d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]) * 0.25f;
+        }
+    }
+    const auto obj = markerObjectPoints(m_options.patternWidth);
+    m_obj.assign(obj.begin(), obj.end());
+    m_img.assign(d.corners.begin(), d.corners.end());
+    m.solutionCount = solvePlanar(cv::SOLVEPNP_IPPE_SQUARE, m.solutions);
+
+    Track& t = trackFor(d.id);
+    const bool duplicate = t.lastSeen == m_frameCount; // same id twice in one frame
+    const bool recent = !duplicate && m_frameCount - t.lastSeen <= m_options.filter.resetAfter + 1;
+    if (m.solutionCount == 0) {
+        m.ambiguous = true;
+        m.reprojectionError = 0;
+        m.modelMatrix = glm::mat4(1.0f);
+        return;
+    }
+    m.chosen = choose(m.solutions, m.solutionCount, recent || duplicate, t.rvec, m.ambiguous);
+    const PoseSolution& s = m.solutions[static_cast<std::size_t>(m.chosen)];
+    m.rvec = s.rvec;
+    m.tvec = s.tvec;
+    m.reprojectionError = s.reprojectionError;
+    if (!duplicate) {
+        t.rvec = s.rvec;
+        t.tvec = s.tvec;
+        t.corners = d.corners;
+        if (m_options.filter.enabled) {
+            if (!recent)
+                t.filter.reset();
+            t.filter.apply(timestamp, m.rvec, m.tvec);
+            m.filtered = true;
+        }
+        t.lastSeen = m_frameCount;
+    }
+    m.modelMatrix = modelMatrixFromPose(m.rvec, m.tvec);
+}
+
+void MarkerTracker::estimateBoard(const cv::Mat& gray, double timestamp) {
+    BoardPose& bp = m_result.board;
+    m_boardCorners.clear();
+    m_boardIds.clear();
+    for (const Detection& d : m_detections) {
+        if (d.id < 0 || d.id >= static_cast<int>(m_isBoardId.size()) ||
+            !m_isBoardId[static_cast<std::size_t>(d.id)])
+            continue;
+        m_boardCorners.emplace_back(d.corners.begin(), d.corners.end());
+        m_boardIds.push_back(d.id);
+    }
+    bp.markersUsed = static_cast<int>(m_boardIds.size());
+    if (m_boardIds.empty())
+        return;
+
+    m_obj.clear();
+    m_img.clear();
+    if (m_charuco) {
+        // Chessboard corners are better located than marker corners; they
+        // need at least two markers around them.
+        try {
+            cv::aruco::interpolateCornersCharuco(m_boardCorners, m_boardIds, gray, m_charuco,
+                                                 m_charucoCorners, m_charucoIds, m_K, m_D, 2);
+        } catch (const cv::Exception&) {
+            m_charucoIds.release();
+        }
+        if (m_charucoIds.total() >= 4 &&
+            !cv::aruco::testCharucoCornersCollinear(m_charuco, m_charucoIds)) {
+            for (std::size_t i = 0; i < m_charucoIds.total(); ++i) {
+                const int id = m_charucoIds.at<int>(static_cast<int>(i));
+                m_obj.push_back(m_charuco->chessboardCorners[static_cast<std::size_t>(id)]);
+                m_img.push_back(m_charucoCorners.at<cv::Point2f>(static_cast<int>(i)));
+            }
+            bp.fromCharucoCorners = true;
+        }
+    }
+    if (m_obj.empty()) {
+        cv::aruco::getBoardObjectAndImagePoints(m_board, m_boardCorners, m_boardIds, m_boardObj,
+                                                m_boardImg);
+        for (int i = 0; i < m_boardObj.rows * m_boardObj.cols; ++i) {
+            m_obj.push_back(m_boardObj.at<cv::Point3f>(i));
+            m_img.push_back(m_boardImg.at<cv::Point2f>(i));
+        }
+    }
+    if (m_obj.size() < 4)
+        return;
+    bp.pointsUsed = static_cast<int>(m_obj.size());
+
+    std::array<PoseSolution, 2> sol;
+    const int n = solvePlanar(cv::SOLVEPNP_IPPE, sol);
+    if (n == 0)
+        return;
+    const bool recent =
+        m_boardSeenBefore && m_frameCount - m_boardLastSeen <= m_options.filter.resetAfter + 1;
+    bool ambiguous = false;
+    const int c = choose(sol, n, recent, m_boardRvec, ambiguous);
+    cv::Vec3d rvec = sol[static_cast<std::size_t>(c)].rvec;
+    cv::Vec3d tvec = sol[static_cast<std::size_t>(c)].tvec;
+    try {
+        cv::solvePnPRefineLM(m_obj, m_img, m_K, m_D, rvec, tvec);
+    } catch (const cv::Exception&) {
+        // keep the IPPE solution
+    }
+    cv::projectPoints(m_obj, rvec, tvec, m_K, m_D, m_projected);
+    double sum = 0;
+    for (std::size_t k = 0; k < m_img.size(); ++k) {
+        const cv::Point2f e = m_projected[k] - m_img[k];
+        sum += e.dot(e);
+    }
+    bp.reprojectionError = std::sqrt(sum / static_cast<double>(m_img.size()));
+    m_boardRvec = rvec;
+    m_boardTvec = tvec;
+    m_boardSeenBefore = true;
+
+    // Move the origin to the centre of the printed pattern: t' = R c + t.
+    cv::Matx33d R;
+    cv::Rodrigues(rvec, R);
+    tvec = R * cv::Vec3d(m_boardCentre.x, m_boardCentre.y, m_boardCentre.z) + tvec;
+    if (m_options.filter.enabled) {
+        if (!recent)
+            m_boardFilter.reset();
+        m_boardFilter.apply(timestamp, rvec, tvec);
+        bp.filtered = true;
+    }
+    m_boardLastSeen = m_frameCount;
+    bp.found = true;
+    bp.rvec = rvec;
+    bp.tvec = tvec;
+    bp.modelMatrix = modelMatrixFromPose(rvec, tvec);
+}
+
+std::unique_ptr<Tracker> makeTracker(const TrackerOptions& options, CameraModel camera) {
+    std::unique_ptr<MarkerDetector> detector;
+    if (options.backend == TrackerBackend::Aruco)
+        detector = std::make_unique<ArucoBackend>(options.aruco);
+    else
+        detector = std::make_unique<AprilTagBackend>(options.apriltag);
+    return std::make_unique<MarkerTracker>(options, std::move(camera), std::move(detector));
+}
+
+} // namespace te

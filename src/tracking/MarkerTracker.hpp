@@ -1,0 +1,90 @@
+// MarkerTracker: the Tracker implementation — grey view of the frame, a
+// MarkerDetector backend (full frame, or near the previous markers on the
+// video fast path), IPPE poses with temporal disambiguation, the optional
+// pose filter and the board pose. Private to src/tracking; users get it
+// from makeTracker().
+#pragma once
+
+#include "MarkerDetector.hpp"
+
+#include <memory>
+#include <opencv2/aruco.hpp>
+#include <opencv2/aruco/charuco.hpp>
+#include <thirdeye/tracking/PoseFilter.hpp>
+#include <thirdeye/tracking/Tracker.hpp>
+#include <vector>
+
+namespace te {
+
+class MarkerTracker final : public Tracker {
+public:
+    MarkerTracker(const TrackerOptions& options, CameraModel camera,
+                  std::unique_ptr<MarkerDetector> detector);
+
+    const TrackingResult& track(const Frame& frame) override;
+    const TrackingResult& lastResult() const override { return m_result; }
+    const CameraModel& camera() const override { return m_camera; }
+    glm::mat4 projectionMatrix() const override;
+    void reset() override;
+
+private:
+    // What the tracker remembers about one id between frames.
+    struct Track {
+        int id = -1;
+        std::int64_t lastSeen = -1000000; // tracker frame counter
+        cv::Vec3d rvec, tvec;             // last chosen, unfiltered pose
+        std::array<cv::Point2f, 4> corners{};
+        OneEuroPoseFilter filter;
+    };
+    struct Roi {
+        cv::Rect rect;
+        double minSide = 0;
+    };
+
+    const cv::Mat& grayOf(const Frame& frame, cv::Size size);
+    void updateCamera(cv::Size size);
+    void detect(const cv::Mat& gray, bool fullSearch);
+    void estimateMarker(const Detection& d, double timestamp, MarkerInfo& out);
+    void estimateBoard(const cv::Mat& gray, double timestamp);
+    Track& trackFor(int id);
+    bool reported(int id) const;
+    // Two pose hypotheses from solvePnPGeneric, sorted by error, for the
+    // points in m_obj/m_img; returns how many.
+    int solvePlanar(int flags, std::array<PoseSolution, 2>& out);
+    int choose(const std::array<PoseSolution, 2>& s, int count, bool havePrevious,
+               const cv::Vec3d& previousRvec, bool& ambiguous) const;
+
+    TrackerOptions m_options;
+    CameraModel m_baseCamera; // as given
+    CameraModel m_camera;     // scaled to the current frame size
+    cv::Mat m_K, m_D;         // m_camera's, as Mats for OpenCV calls
+    std::unique_ptr<MarkerDetector> m_detector;
+
+    cv::Ptr<cv::aruco::Board> m_board;          // null without a board
+    cv::Ptr<cv::aruco::CharucoBoard> m_charuco; // also set for a ChArUco board
+    cv::Point3d m_boardCentre;
+    std::vector<char> m_isBoardId; // by id
+    bool m_boardSeenBefore = false;
+    std::int64_t m_boardLastSeen = -1000000;
+    cv::Vec3d m_boardRvec, m_boardTvec; // last unfiltered, OpenCV board origin
+    OneEuroPoseFilter m_boardFilter;
+
+    TrackingResult m_result;
+    std::vector<Detection> m_detections;
+    std::vector<Track> m_tracks;
+    std::vector<Roi> m_rois;
+    std::int64_t m_frameCount = 0;
+    int m_sinceFull = 0;
+    bool m_forceFull = true;
+
+    // Buffers reused from frame to frame.
+    cv::Mat m_grayBuffer, m_grayView;
+    std::vector<cv::Point3f> m_obj;
+    std::vector<cv::Point2f> m_img, m_projected;
+    std::vector<cv::Mat> m_rvecs, m_tvecs;
+    std::vector<std::vector<cv::Point2f>> m_boardCorners;
+    std::vector<int> m_boardIds;
+    cv::Mat m_boardObj, m_boardImg, m_charucoCorners, m_charucoIds;
+};
+
+} // namespace te
