@@ -1,3 +1,5 @@
+#include <cmath>
+#include <cstring>
 #include <gtest/gtest.h>
 #include <thirdeye/config/Value.hpp>
 #include <thirdeye/core/Error.hpp>
@@ -114,4 +116,22 @@ TEST(Value, FromPlfErrorsNameTheOrigin) {
     EXPECT_THROW(Value::fromPlf("a,"), te::Error);
     EXPECT_THROW(Value::fromPlf("99999999999999999999"), te::Error);
     EXPECT_THROW(Value::fromPlf("1e999"), te::Error);
+}
+
+TEST(Value, AnyFiniteDoubleReadsBackExactly) {
+    std::uint64_t state = 0x9E3779B97F4A7C15ULL; // xorshift: fixed, reproducible
+    int checked = 0;
+    for (int i = 0; i < 200000; ++i) {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        double d;
+        std::memcpy(&d, &state, sizeof d);
+        if (!std::isfinite(d))
+            continue;
+        const Value v(d);
+        ASSERT_EQ(Value::fromPlf(v.toPlf()), v) << v.toPlf();
+        ++checked;
+    }
+    EXPECT_GT(checked, 190000);
 }

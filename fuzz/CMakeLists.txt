@@ -1,0 +1,18 @@
+# libFuzzer targets (clang; the `fuzz` preset compiles everything with
+# -fsanitize=fuzzer-no-link,address,undefined). Each target is an executable
+# fuzz_<name>;
+# scripts/run-fuzzers runs every one for a bounded time.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "THIRDEYE_BUILD_FUZZERS needs clang (use `cmake --preset fuzz`)")
+endif()
+
+function(te_add_fuzzer name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(fuzz_${name} ${F_SOURCES})
+  target_link_libraries(fuzz_${name} PRIVATE ${F_LIBS})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  te_set_warnings(fuzz_${name})
+endfunction()
+
+# Seeds: fuzz/corpus/<name>/ (found by run-fuzzers from the binary's name).
+te_add_fuzzer(plf SOURCES PlfFuzzer.cpp LIBS thirdeye::config)
