@@ -12,14 +12,12 @@
 // copying a Frame shares them (use clone() for a deep copy).
 #pragma once
 
-#include <thirdeye/core/CameraIntrinsics.hpp>
-
-#include <opencv2/core.hpp>
-
 #include <array>
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
+#include <thirdeye/core/CameraIntrinsics.hpp>
 #include <vector>
 
 namespace te {
@@ -49,19 +47,29 @@ struct MarkerTruth {
     /// of the marker as printed ((-s/2, s/2), (s/2, s/2), (s/2, -s/2), (-s/2, -s/2)).
     std::array<cv::Point2f, 4> corners;
     bool fullyVisible = false; // all four corners inside the image and not behind the camera
+    /// Degrees between the marker's normal and the line from its centre to
+    /// the camera (0 = seen head-on).
+    double viewAngle = 0;
+    /// fx * size / distance(camera, marker centre): the marker's side length
+    /// in pixels as it would appear head-on at that distance.
+    double apparentWidth = 0;
 };
 
 struct GroundTruth {
-    CameraIntrinsics camera;          // intrinsics + distortion used to render
+    CameraIntrinsics camera;                        // intrinsics + distortion used to render
     cv::Matx44d worldToCamera = cv::Matx44d::eye(); // the table/world frame → camera
-    std::vector<MarkerTruth> markers; // every marker of the scene, visible or not
+    std::vector<MarkerTruth> markers;               // every marker of the scene, visible or not
 };
 
 struct Frame {
     cv::Mat pixels;
     PixelFormat format = PixelFormat::BGR;
-    cv::Size size;          // image size in pixels (not the storage size for YUV)
-    double timestamp = 0;   // seconds, monotonic clock (te::nowSeconds())
+    cv::Size size;        // image size in pixels (not the storage size for YUV)
+    double timestamp = 0; // seconds, monotonic clock (te::nowSeconds())
+    /// Seconds from the start of the stream: index / fps for files and
+    /// synthetic scenes (repeatable run to run), capture time minus the
+    /// first capture for live sources.
+    double mediaTime = 0;
     std::int64_t index = 0; // position in the source (image index, video frame number)
     std::string origin;     // file name, "camera 0", "synthetic" — for messages
     std::optional<GroundTruth> truth;

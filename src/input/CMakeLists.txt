@@ -1,0 +1,19 @@
+te_add_module(input
+  SOURCES
+    PixelFormat.cpp
+    ConvertReference.cpp
+    ConvertFast.cpp
+    ConvertAvx2.cpp
+    ThreadPool.cpp
+    FrameMailbox.cpp
+    ParallelConverter.cpp
+    Calibration.cpp
+    SyntheticScene.cpp
+  PUBLIC_LIBS thirdeye::core opencv_core
+  PRIVATE_LIBS thirdeye::markers opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d
+    opencv_aruco Threads::Threads)
+
+# The per-pixel loops (conversion kernels, scene maps) are written for the
+# auto-vectoriser; -O3 lets it work even in RelWithDebInfo builds.
+set_source_files_properties(ConvertFast.cpp SyntheticScene.cpp
+  PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
