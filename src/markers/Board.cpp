@@ -44,9 +44,17 @@ cv::Size2d BoardDefinition::extent() const {
     return {0, 0};
 }
 
-cv::Point3d boardCentre(const BoardDefinition& def) {
+cv::Matx44d boardFromOpenCv(const BoardDefinition& def, const cv::aruco::Board& board) {
     const cv::Size2d e = def.extent();
-    return {e.width / 2, e.height / 2, 0};
+    const double w = e.width / 2, h = e.height / 2;
+    // Both OpenCV layouts put the pattern in [0, width] x [0, height]; 4.6
+    // counts y downwards from the top (its first marker's corner 3 lies
+    // below corner 0), older versions upwards from the bottom.
+    const bool yDown = !board.objPoints.empty() && board.objPoints[0].size() == 4 &&
+                       board.objPoints[0][3].y > board.objPoints[0][0].y;
+    if (yDown)
+        return {1, 0, 0, -w, 0, -1, 0, h, 0, 0, -1, 0, 0, 0, 0, 1};
+    return {1, 0, 0, -w, 0, 1, 0, -h, 0, 0, 1, 0, 0, 0, 0, 1};
 }
 
 void declareBoardParameters(Schema& s, const std::string& p) {

@@ -35,7 +35,8 @@ cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& o) {
     // OpenCV 4.6 throws in ArUco3 mode unless both of these are set.
     p->useAruco3Detection = o.fast;
     p->minSideLengthCanonicalImg = o.minSideLengthCanonical;
-    p->minMarkerLengthRatioOriginalImg = static_cast<float>(o.minMarkerLengthRatio);
+    p->minMarkerLengthRatioOriginalImg =
+        static_cast<float>(o.minMarkerLengthRatio >= 0 ? o.minMarkerLengthRatio : 0.0);
     return p;
 }
 
@@ -66,6 +67,13 @@ ArucoBackend::ArucoBackend(const ArucoOptions& options)
 void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f offset,
                           std::vector<Detection>& out) {
     cv::Ptr<cv::aruco::DetectorParameters> params = m_params;
+    if (m_options.fast && m_options.minMarkerLengthRatio < 0) {
+        // tau_i for this image size, so that the smallest marker found is
+        // minMarkerSize * max(w, h) pixels (see aruco3Ratio below).
+        const double maxDim = std::max(gray.cols, gray.rows);
+        m_params->minMarkerLengthRatioOriginalImg = static_cast<float>(std::clamp(
+            m_options.minMarkerSize - m_options.minSideLengthCanonical / maxDim, 0.0, 0.9));
+    }
     if (minSidePx > 0) {
         // ArUco3 finds markers down to tau_c + tau_i * max(w, h) pixels
         // (Romero-Ramirez et al. 2018, eq. 2): choose tau_i for minSidePx.

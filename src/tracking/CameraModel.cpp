@@ -95,6 +95,10 @@ CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::
             where + ": node '" + name +
             "' is not a camera matrix (expected fx s cx / 0 fy cy / 0 0 1 with fx, fy > 0)");
 
+    if (in.K(0, 1) != 0)
+        logWarning(where + ": camera matrix has a skew of " + std::to_string(in.K(0, 1)) +
+                   "; OpenCV's pose estimation ignores it, and so does ThirdEye");
+
     std::string dname;
     cv::FileNode dNode = findNode(fs, {"distortion_coefficients", "D", "distCoeffs"}, dname);
     if (dNode.empty()) {
@@ -191,10 +195,10 @@ glm::mat4 CameraModel::projectionMatrix(double n, double f) const {
     const double w = sz.width, h = sz.height;
     const cv::Matx33d& K = m_intrinsics.K;
     // OpenGL camera (X, Y, Z) = OpenCV camera (X, -Y, -Z). Pixel u of OpenCV
-    // is at window x = u + 0.5; v at window y = h - (v + 0.5).
+    // is at window x = u + 0.5; v at window y = h - (v + 0.5). The skew
+    // K(0, 1) is left out, as OpenCV's solvePnP and projectPoints do.
     glm::mat4 P(0.0f); // column-major: P[col][row]
     P[0][0] = static_cast<float>(2.0 * K(0, 0) / w);
-    P[1][0] = static_cast<float>(-2.0 * K(0, 1) / w);
     P[2][0] = static_cast<float>(1.0 - 2.0 * (K(0, 2) + 0.5) / w);
     P[1][1] = static_cast<float>(2.0 * K(1, 1) / h);
     P[2][1] = static_cast<float>(2.0 * (K(1, 2) + 0.5) / h - 1.0);

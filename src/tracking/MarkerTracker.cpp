@@ -126,7 +126,7 @@ MarkerTracker::MarkerTracker(const TrackerOptions& options, CameraModel camera,
         // makeBoard made a CharucoBoard for this type.
         if (b.type == BoardType::Charuco)
             m_charuco = m_board.staticCast<cv::aruco::CharucoBoard>();
-        m_boardCentre = boardCentre(b);
+        m_boardFromCv = boardFromOpenCv(b, *m_board);
         m_isBoardId.assign(static_cast<std::size_t>(std::max(m_detector->idCount(), 1)), 0);
         for (int id : m_board->ids)
             if (id >= 0 && id < static_cast<int>(m_isBoardId.size()))
@@ -268,10 +268,14 @@ const TrackingResult& MarkerTracker::track(const Frame& frame) {
             continue;
         }
         m_result.markers.emplace_back();
-        estimateMarker(d, frame.timestamp, m_result.markers.back());
+        if (!solveMarker(d, m_result.markers.back()))
+            m_result.markers.pop_back();
     }
+    // Filters run on media time, so a file gives the same poses every run.
     if (m_board)
-        estimateBoard(gray, frame.timestamp);
+        estimateBoard(gray, frame.mediaTime);
+    for (MarkerInfo& m : m_result.markers)
+        finishMarker(m, frame.mediaTime);
     m_result.poseMs = msSince(t1);
 
     // A marker lost on the fast path may have moved out of its region:
@@ -357,53 +361,58 @@ int MarkerTracker::solvePlanar(int flags, std::array<PoseSolution, 2>& out) {
     return n;
 }
 
-int MarkerTracker::choose(const std::array<PoseSolution, 2>& s, int count, bool havePrevious,
-                          const cv::Vec3d& previousRvec, bool& ambiguous) const {
-    ambiguous = false;
+bool MarkerTracker::isAmbiguous(const std::array<PoseSolution, 2>& s, int count) const {
     if (count < 2)
-        return 0;
+        return false;
     const double e0 = s[0].reprojectionError, e1 = s[1].reprojectionError;
-    ambiguous = e1 <= 1e-12 || e0 / e1 >= m_options.pose.ambiguityRatio;
-    if (!ambiguous || !havePrevious)
-        return 0;
-    // Keep the solution that continues the previous pose: a marker seen
-    // head-on must not flip between its two mirror poses.
-    return rotationAngleDeg(s[1].rvec, previousRvec) < rotationAngleDeg(s[0].rvec, previousRvec)
-               ? 1
-               : 0;
+    return e1 <= 1e-12 || e0 / e1 >= m_options.pose.ambiguityRatio;
 }
 
-void MarkerTracker::estimateMarker(const Detection& d, double timestamp, MarkerInfo& m) {
+int MarkerTracker::choose(const std::array<PoseSolution, 2>& s, int count, bool ambiguous,
+                          const cv::Vec3d* reference) const {
+    if (count < 2 || !ambiguous || !reference)
+        return 0;
+    // Keep the solution nearest the reference: a marker seen head-on must
+    // not flip between its two mirror poses from one frame to the next.
+    return rotationAngleDeg(s[1].rvec, *reference) < rotationAngleDeg(s[0].rvec, *reference) ? 1
+                                                                                             : 0;
+}
+
+bool MarkerTracker::solveMarker(const Detection& d, MarkerInfo& m) {
+    m = MarkerInfo{};
     m.id = d.id;
     m.corners = d.corners;
     // Centre: intersection of the diagonals 0-2 and 1-3 (the projective centre).
-    {
-        const cv::Point2f p = d.corners[0], r = d.corners[2] - d.corners[0];
-        const cv::Point2f q = d.corners[1], s = d.corners[3] - d.corners[1];
-        const float den = r.x * s.y - r.y * s.x;
-        if (std::abs(den) > 1e-9f) {
-            const cv::Point2f qp = q - p;
-            const float t = (qp.x * s.y - qp.y * s.x) / den;
-            m.center = p + t * r;
-        } else {
-            m.center = (d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]) * 0.25f;
-        }
+    const cv::Point2f p = d.corners[0], r = d.corners[2] - d.corners[0];
+    const cv::Point2f q = d.corners[1], s = d.corners[3] - d.corners[1];
+    const float den = r.x * s.y - r.y * s.x;
+    if (std::abs(den) > 1e-9f) {
+        const cv::Point2f qp = q - p;
+        m.center = p + ((qp.x * s.y - qp.y * s.x) / den) * r;
+    } else {
+        m.center = (d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]) * 0.25f;
     }
     const auto obj = markerObjectPoints(m_options.patternWidth);
     m_obj.assign(obj.begin(), obj.end());
     m_img.assign(d.corners.begin(), d.corners.end());
     m.solutionCount = solvePlanar(cv::SOLVEPNP_IPPE_SQUARE, m.solutions);
+    if (m.solutionCount == 0)
+        return false; // degenerate quad: no pose, not reported
+    m.ambiguous = isAmbiguous(m.solutions, m.solutionCount);
+    return true;
+}
 
-    Track& t = trackFor(d.id);
+void MarkerTracker::finishMarker(MarkerInfo& m, double time) {
+    Track& t = trackFor(m.id);
     const bool duplicate = t.lastSeen == m_frameCount; // same id twice in one frame
     const bool recent = !duplicate && m_frameCount - t.lastSeen <= m_options.filter.resetAfter + 1;
-    if (m.solutionCount == 0) {
-        m.ambiguous = true;
-        m.reprojectionError = 0;
-        m.modelMatrix = glm::mat4(1.0f);
-        return;
-    }
-    m.chosen = choose(m.solutions, m.solutionCount, recent || duplicate, t.rvec, m.ambiguous);
+    // What an ambiguous pose should agree with: the board's rotation (a
+    // board marker's axes are the board's), else this id's previous pose.
+    const bool onBoard = m_result.board.found && m.id >= 0 &&
+                         m.id < static_cast<int>(m_isBoardId.size()) &&
+                         m_isBoardId[static_cast<std::size_t>(m.id)];
+    const cv::Vec3d* reference = onBoard ? &m_boardRvec : (recent || duplicate) ? &t.rvec : nullptr;
+    m.chosen = choose(m.solutions, m.solutionCount, m.ambiguous, reference);
     const PoseSolution& s = m.solutions[static_cast<std::size_t>(m.chosen)];
     m.rvec = s.rvec;
     m.tvec = s.tvec;
@@ -411,11 +420,11 @@ void MarkerTracker::estimateMarker(const Detection& d, double timestamp, MarkerI
     if (!duplicate) {
         t.rvec = s.rvec;
         t.tvec = s.tvec;
-        t.corners = d.corners;
+        t.corners = m.corners;
         if (m_options.filter.enabled) {
             if (!recent)
                 t.filter.reset();
-            t.filter.apply(timestamp, m.rvec, m.tvec);
+            t.filter.apply(time, m.rvec, m.tvec);
             m.filtered = true;
         }
         t.lastSeen = m_frameCount;
@@ -423,7 +432,7 @@ void MarkerTracker::estimateMarker(const Detection& d, double timestamp, MarkerI
     m.modelMatrix = modelMatrixFromPose(m.rvec, m.tvec);
 }
 
-void MarkerTracker::estimateBoard(const cv::Mat& gray, double timestamp) {
+void MarkerTracker::estimateBoard(const cv::Mat& gray, double time) {
     BoardPose& bp = m_result.board;
     m_boardCorners.clear();
     m_boardIds.clear();
@@ -438,6 +447,14 @@ void MarkerTracker::estimateBoard(const cv::Mat& gray, double timestamp) {
     if (m_boardIds.empty())
         return;
 
+    // Object points in board coordinates (centred, y up, z out), so the
+    // pose comes out in them directly.
+    const cv::Matx44d& T = m_boardFromCv;
+    auto toBoard = [&T](const cv::Point3f& p) {
+        const cv::Vec4d q = T * cv::Vec4d(p.x, p.y, p.z, 1);
+        return cv::Point3f(static_cast<float>(q[0]), static_cast<float>(q[1]),
+                           static_cast<float>(q[2]));
+    };
     m_obj.clear();
     m_img.clear();
     if (m_charuco) {
@@ -453,7 +470,8 @@ void MarkerTracker::estimateBoard(const cv::Mat& gray, double timestamp) {
             !cv::aruco::testCharucoCornersCollinear(m_charuco, m_charucoIds)) {
             for (std::size_t i = 0; i < m_charucoIds.total(); ++i) {
                 const int id = m_charucoIds.at<int>(static_cast<int>(i));
-                m_obj.push_back(m_charuco->chessboardCorners[static_cast<std::size_t>(id)]);
+                m_obj.push_back(
+                    toBoard(m_charuco->chessboardCorners[static_cast<std::size_t>(id)]));
                 m_img.push_back(m_charucoCorners.at<cv::Point2f>(static_cast<int>(i)));
             }
             bp.fromCharucoCorners = true;
@@ -463,7 +481,7 @@ void MarkerTracker::estimateBoard(const cv::Mat& gray, double timestamp) {
         cv::aruco::getBoardObjectAndImagePoints(m_board, m_boardCorners, m_boardIds, m_boardObj,
                                                 m_boardImg);
         for (int i = 0; i < m_boardObj.rows * m_boardObj.cols; ++i) {
-            m_obj.push_back(m_boardObj.at<cv::Point3f>(i));
+            m_obj.push_back(toBoard(m_boardObj.at<cv::Point3f>(i)));
             m_img.push_back(m_boardImg.at<cv::Point2f>(i));
         }
     }
@@ -477,8 +495,7 @@ void MarkerTracker::estimateBoard(const cv::Mat& gray, double timestamp) {
         return;
     const bool recent =
         m_boardSeenBefore && m_frameCount - m_boardLastSeen <= m_options.filter.resetAfter + 1;
-    bool ambiguous = false;
-    const int c = choose(sol, n, recent, m_boardRvec, ambiguous);
+    const int c = choose(sol, n, isAmbiguous(sol, n), recent ? &m_boardRvec : nullptr);
     cv::Vec3d rvec = sol[static_cast<std::size_t>(c)].rvec;
     cv::Vec3d tvec = sol[static_cast<std::size_t>(c)].tvec;
     try {
@@ -496,15 +513,10 @@ void MarkerTracker::estimateBoard(const cv::Mat& gray, double timestamp) {
     m_boardRvec = rvec;
     m_boardTvec = tvec;
     m_boardSeenBefore = true;
-
-    // Move the origin to the centre of the printed pattern: t' = R c + t.
-    cv::Matx33d R;
-    cv::Rodrigues(rvec, R);
-    tvec = R * cv::Vec3d(m_boardCentre.x, m_boardCentre.y, m_boardCentre.z) + tvec;
     if (m_options.filter.enabled) {
         if (!recent)
             m_boardFilter.reset();
-        m_boardFilter.apply(timestamp, rvec, tvec);
+        m_boardFilter.apply(time, rvec, tvec);
         bp.filtered = true;
     }
     m_boardLastSeen = m_frameCount;

@@ -44,15 +44,22 @@ private:
     const cv::Mat& grayOf(const Frame& frame, cv::Size size);
     void updateCamera(cv::Size size);
     void detect(const cv::Mat& gray, bool fullSearch);
-    void estimateMarker(const Detection& d, double timestamp, MarkerInfo& out);
+    // Corners, centre, both IPPE solutions, ambiguity; false when no pose.
+    bool solveMarker(const Detection& d, MarkerInfo& out);
+    // Chooses the solution (board or previous pose as reference), filters,
+    // fills the model matrix and updates the id's track.
+    void finishMarker(MarkerInfo& m, double time);
     void estimateBoard(const cv::Mat& gray, double timestamp);
     Track& trackFor(int id);
     bool reported(int id) const;
     // Two pose hypotheses from solvePnPGeneric, sorted by error, for the
     // points in m_obj/m_img; returns how many.
     int solvePlanar(int flags, std::array<PoseSolution, 2>& out);
-    int choose(const std::array<PoseSolution, 2>& s, int count, bool havePrevious,
-               const cv::Vec3d& previousRvec, bool& ambiguous) const;
+    bool isAmbiguous(const std::array<PoseSolution, 2>& s, int count) const;
+    // Index of the solution to use: the best fit, or when ambiguous the one
+    // whose rotation is nearest `reference` (if any).
+    int choose(const std::array<PoseSolution, 2>& s, int count, bool ambiguous,
+               const cv::Vec3d* reference) const;
 
     TrackerOptions m_options;
     CameraModel m_baseCamera; // as given
@@ -62,11 +69,11 @@ private:
 
     cv::Ptr<cv::aruco::Board> m_board;          // null without a board
     cv::Ptr<cv::aruco::CharucoBoard> m_charuco; // also set for a ChArUco board
-    cv::Point3d m_boardCentre;
-    std::vector<char> m_isBoardId; // by id
+    cv::Matx44d m_boardFromCv;                  // OpenCV board coordinates -> ours (Board.hpp)
+    std::vector<char> m_isBoardId;              // by id
     bool m_boardSeenBefore = false;
     std::int64_t m_boardLastSeen = -1000000;
-    cv::Vec3d m_boardRvec, m_boardTvec; // last unfiltered, OpenCV board origin
+    cv::Vec3d m_boardRvec, m_boardTvec; // last unfiltered board pose
     OneEuroPoseFilter m_boardFilter;
 
     TrackingResult m_result;

@@ -71,13 +71,17 @@ void declareTrackerParameters(Schema& s) {
     s.add("tracker.aruco.fast", d.aruco.fast,
           "ArUco3 mode: search candidates in a downscaled image, refine at full resolution");
     s.add("tracker.aruco.minsidelengthcanonical", d.aruco.minSideLengthCanonical,
-          "ArUco3: side of the smallest marker in the downscaled image (tau_c)")
+          "ArUco3: side of the smallest marker in the downscaled search image (tau_c)")
         .range(8, 256)
         .unit("px");
-    s.add("tracker.aruco.minmarkerlengthratio", d.aruco.minMarkerLengthRatio,
-          "ArUco3: smallest marker side wanted / larger image side (tau_i); the smallest marker "
-          "found is about minsidelengthcanonical + ratio * max(width, height) pixels")
+    s.add("tracker.aruco.minmarkersize", d.aruco.minMarkerSize,
+          "ArUco3: smallest marker side to find / larger image side; sets the downscaling "
+          "(0.025: 48 px at 1920x1080, 16 px at 640x480)")
         .range(0, 1);
+    s.add("tracker.aruco.minmarkerlengthratio", d.aruco.minMarkerLengthRatio,
+          "ArUco3: OpenCV's minMarkerLengthRatioOriginalImg (tau_i) as is, overriding "
+          "minmarkersize; -1: derived from minmarkersize")
+        .range(-1, 1);
     s.add("tracker.aruco.adaptivethreshconstant", d.aruco.adaptiveThreshConstant,
           "Constant subtracted from the local mean when binarising")
         .range(0, 255)
@@ -232,6 +236,7 @@ TrackerOptions trackerOptions(const ParameterList& pl) {
     a.cornerRefinementWinSize = pl.get<int>("tracker.aruco.cornerrefinementwinsize");
     a.fast = pl.get<bool>("tracker.aruco.fast");
     a.minSideLengthCanonical = pl.get<int>("tracker.aruco.minsidelengthcanonical");
+    a.minMarkerSize = pl.get<double>("tracker.aruco.minmarkersize");
     a.minMarkerLengthRatio = pl.get<double>("tracker.aruco.minmarkerlengthratio");
     a.adaptiveThreshConstant = pl.get<double>("tracker.aruco.adaptivethreshconstant");
     a.adaptiveThreshWinSizeMin = pl.get<int>("tracker.aruco.adaptivethreshwinsizemin");

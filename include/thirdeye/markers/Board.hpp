@@ -20,13 +20,14 @@
 //   te::validateBoard(def);                              // throws te::Error naming the key
 //   cv::Ptr<cv::aruco::Board> board = te::makeBoard(def);
 //
-// Board coordinates (OpenCV 4.6's layout, kept as is): origin at the bottom-
-// left corner of the marker grid (grid) or chessboard (charuco), x to the
-// right along the columns, y up along the rows (row 0, holding the first id,
-// is the top row), z out of the board towards the viewer. Units are those of
-// markersize (metres by convention). boardCentre() gives the centre of the
-// printed pattern in these coordinates; the tracker reports board poses with
-// their origin moved there (see BoardPose in tracking/MarkerInfo.hpp).
+// Board coordinates (what the tracker reports): origin at the centre of the
+// printed pattern (marker grid or chessboard), x to the right along the
+// columns, y up along the rows (row 0, holding the first id, is the top
+// row), z out of the board towards the viewer — the single-marker
+// convention, scaled up. Units are those of markersize (metres by
+// convention). OpenCV 4.6's own board objects (makeBoard) use another frame
+// (origin at the top-left corner, y down, z into the board);
+// boardFromOpenCv() converts their points.
 #pragma once
 
 #include <opencv2/aruco.hpp>
@@ -61,8 +62,10 @@ struct BoardDefinition {
     cv::Size2d extent() const;
 };
 
-/// Centre of the printed pattern in board coordinates (see the top of this file).
-cv::Point3d boardCentre(const BoardDefinition& def);
+/// The rigid transform from the coordinates of `board` (made by makeBoard
+/// from `def`: its objPoints and, for ChArUco, chessboardCorners) to board
+/// coordinates as described at the top of this file.
+cv::Matx44d boardFromOpenCv(const BoardDefinition& def, const cv::aruco::Board& board);
 
 /// Declares the keys `<prefix>.type` ... `<prefix>.firstid` (default prefix
 /// "tracker.board", which declareTrackerParameters uses).

@@ -38,12 +38,15 @@ struct ArucoOptions {
     int cornerRefinementWinSize = 5; // px, half window of the sub-pixel search
     /// ArUco3 mode [useAruco3Detection]: candidates are searched in an image
     /// downscaled so that the smallest wanted marker is `minSideLengthCanonical`
-    /// pixels wide, then refined at full resolution.
+    /// pixels wide there; corners are then refined at full resolution.
     bool fast = true;
-    int minSideLengthCanonical = 32; // px [minSideLengthCanonicalImg]
-    /// Smallest marker side wanted, as a fraction of the larger image side
-    /// [minMarkerLengthRatioOriginalImg]; 0.015 keeps 60 px markers at 1080p.
-    double minMarkerLengthRatio = 0.015;
+    int minSideLengthCanonical = 16; // px [minSideLengthCanonicalImg], tau_c
+    /// Smallest marker side to find in fast mode, as a fraction of the larger
+    /// image side (0.025: 48 px at 1920x1080, 16 px at 640x480). Sets
+    /// minMarkerLengthRatioOriginalImg = max(0, minMarkerSize - tau_c / max(w, h)).
+    double minMarkerSize = 0.025;
+    /// [minMarkerLengthRatioOriginalImg] as is, overriding minMarkerSize; < 0: derived.
+    double minMarkerLengthRatio = -1;
     double adaptiveThreshConstant = 7;    // grey levels [adaptiveThreshConstant]
     int adaptiveThreshWinSizeMin = 3;     // px
     int adaptiveThreshWinSizeMax = 23;    // px

@@ -59,7 +59,9 @@ inline std::array<cv::Point2f, 4> projectCorners(const cv::Matx33d& K, double si
 }
 
 /// Draws marker `id` of `dictionary` (black square of `side`, a white quiet
-/// zone of one cell around it) at pose (rvec, tvec) into `image` (CV_8UC1).
+/// zone of two cells around it: with one cell, OpenCV 4.6 may merge the
+/// marker with the quiet zone's outline and drop it as "too close") at pose (rvec, tvec) into
+/// `image` (CV_8UC1).
 inline void renderMarker(cv::Mat& image, const cv::Matx33d& K, const std::string& dictionary,
                          int id, double side, const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
     const int ss = 4; // supersampling factor
@@ -68,11 +70,12 @@ inline void renderMarker(cv::Mat& image, const cv::Matx33d& K, const std::string
     const int cellPx = 16;
     cv::Mat marker;
     cv::aruco::drawMarker(dict, id, cells * cellPx, marker, 1);
-    cv::Mat tile(marker.rows + 2 * cellPx, marker.cols + 2 * cellPx, CV_8UC1, cv::Scalar(255));
-    marker.copyTo(tile(cv::Rect(cellPx, cellPx, marker.cols, marker.rows)));
+    const int quiet = 2 * cellPx;
+    cv::Mat tile(marker.rows + 2 * quiet, marker.cols + 2 * quiet, CV_8UC1, cv::Scalar(255));
+    marker.copyTo(tile(cv::Rect(quiet, quiet, marker.cols, marker.rows)));
     const double n = marker.cols, m = tile.cols;
     // Tile pixel (u, v) centre -> marker plane (X, Y): the black square spans
-    // the pixel edges [cellPx, cellPx + n].
+    // the pixel edges [quiet, quiet + n].
     const cv::Matx33d A(side / n, 0, side / n * (0.5 - m / 2), 0, -side / n,
                         -side / n * (0.5 - m / 2), 0, 0, 1);
     cv::Matx33d R;

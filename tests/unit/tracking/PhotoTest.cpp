@@ -1,0 +1,134 @@
+// Real photographs with known answers (../shared/data/README.md).
+#include "TrackingTestUtil.hpp"
+
+#include <SharedData.hpp>
+#include <algorithm>
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+#include <thirdeye/tracking/Tracker.hpp>
+
+namespace te {
+namespace {
+
+Frame load(const std::filesystem::path& p) {
+    Frame f;
+    f.pixels = cv::imread(p.string(), cv::IMREAD_COLOR);
+    f.format = PixelFormat::BGR;
+    f.size = f.pixels.size();
+    f.origin = p.string();
+    return f;
+}
+
+std::set<int> ids(const std::vector<MarkerInfo>& ms) {
+    std::set<int> s;
+    for (const auto& m : ms)
+        s.insert(m.id);
+    return s;
+}
+
+CameraModel tutorialCamera() {
+    auto dir = test::findSharedData();
+    return CameraModel::fromFile(*dir / "calibration/opencv_tutorial_camera_charuco.yml");
+}
+
+const std::vector<std::string> kCharuco = {
+    "tracker.board.type=charuco",    "tracker.board.columns=5",       "tracker.board.rows=7",
+    "tracker.board.squaresize=0.04", "tracker.board.markersize=0.02", "tracker.patternwidth=0.02"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+TEST(PhotoTest, SingleMarkersGiveExactlyTheSixIds) {
+    TE_REQUIRE_SHARED(path, "photos/singlemarkersoriginal.jpg");
+    for (const char* fast : {"true", "false"}) {
+        auto t = makeTracker(test::optionsWith({std::string("tracker.aruco.fast=") + fast}),
+                             tutorialCamera());
+        const auto& found = t->findMarkers(load(path));
+        EXPECT_EQ(ids(found), (std::set<int>{23, 40, 62, 98, 124, 203})) << "fast=" << fast;
+        EXPECT_EQ(found.size(), 6u);
+        for (const auto& m : found) {
+            EXPECT_LT(m.reprojectionError, 1.0) << m.id;
+            EXPECT_GT(m.tvec[2], 0) << m.id;
+        }
+    }
+}
+
+TEST(PhotoTest, IdsOptionRestrictsReportedMarkers) {
+    TE_REQUIRE_SHARED(path, "photos/singlemarkersoriginal.jpg");
+    auto t = makeTracker(test::optionsWith({"tracker.ids=40, 203, 7"}), tutorialCamera());
+    EXPECT_EQ(ids(t->findMarkers(load(path))), (std::set<int>{40, 203}));
+}
+
+TEST(PhotoTest, CharucoBoardGivesAllIdsAndABoardPose) {
+    TE_REQUIRE_SHARED(path, "photos/choriginal.jpg");
+    auto t = makeTracker(test::optionsWith(kCharuco), tutorialCamera());
+    const auto& result = t->track(load(path));
+    std::set<int> want;
+    for (int i = 0; i <= 16; ++i)
+        want.insert(i);
+    EXPECT_EQ(ids(result.markers), want);
+    ASSERT_TRUE(result.board.found);
+    EXPECT_TRUE(result.board.fromCharucoCorners);
+    EXPECT_EQ(result.board.markersUsed, 17);
+    EXPECT_GE(result.board.pointsUsed, 20); // 24 inner corners, most of them found
+    EXPECT_LT(result.board.reprojectionError, 1.0);
+    // A board a few tens of centimetres in front of the camera.
+    EXPECT_GT(result.board.tvec[2], 0.1);
+    EXPECT_LT(result.board.tvec[2], 2.0);
+    // Every marker's pose agrees with the board's plane normal.
+    const cv::Matx44d B = poseMatrix(result.board.rvec, result.board.tvec);
+    const cv::Vec3d nb(B(0, 2), B(1, 2), B(2, 2));
+    int agree = 0;
+    for (const auto& m : result.markers) {
+        const cv::Matx44d M = poseMatrix(m.rvec, m.tvec);
+        const cv::Vec3d nm(M(0, 2), M(1, 2), M(2, 2));
+        agree += nb.dot(nm) > std::cos(15.0 * CV_PI / 180) ? 1 : 0;
+    }
+    EXPECT_GE(agree, 15);
+}
+
+TEST(PhotoTest, OccludedCharucoBoardStillGivesAPose) {
+    TE_REQUIRE_SHARED(path, "photos/chocclusion_original.jpg");
+    TE_REQUIRE_SHARED(full, "photos/choriginal.jpg");
+    auto t = makeTracker(test::optionsWith(kCharuco), tutorialCamera());
+    const auto& r = t->track(load(path));
+    const std::set<int> want = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 15};
+    EXPECT_EQ(ids(r.markers), want);
+    ASSERT_TRUE(r.board.found);
+    EXPECT_LT(r.board.reprojectionError, 1.0);
+    EXPECT_EQ(r.board.markersUsed, 13);
+}
+
+TEST(PhotoTest, CharucoMarkersAsAGridBoardAreRejectedHonestly) {
+    // The README's warning: the ChArUco photo is not a grid board. A grid
+    // definition finds markers but its layout is wrong: the fit is poor or
+    // the ids do not all belong to it; it must not crash.
+    TE_REQUIRE_SHARED(path, "photos/choriginal.jpg");
+    auto t = makeTracker(test::optionsWith({"tracker.board.type=grid"}), tutorialCamera());
+    const auto& r = t->track(load(path));
+    EXPECT_EQ(r.markers.size(), 17u);
+    if (r.board.found)
+        EXPECT_GT(r.board.reprojectionError, 5.0);
+}
+
+TEST(PhotoTest, OldGridBoardDecodesNoIds) {
+    TE_REQUIRE_SHARED(path, "photos/gboriginal.png");
+    for (const char* dict : {"DICT_6X6_250", "DICT_6X6_1000", "DICT_4X4_50", "DICT_5X5_100",
+                             "DICT_7X7_1000", "DICT_ARUCO_ORIGINAL"}) {
+        auto t = makeTracker(test::optionsWith({std::string("tracker.aruco.dictionary=") + dict}),
+                             tutorialCamera());
+        EXPECT_TRUE(t->findMarkers(load(path)).empty()) << dict;
+    }
+}
+
+TEST(PhotoTest, AprilTagFindsNoTagsInArucoPhotos) {
+    TE_REQUIRE_SHARED(path, "photos/singlemarkersoriginal.jpg");
+    auto t = makeTracker(test::optionsWith({"tracker.backend=apriltag"}), tutorialCamera());
+    EXPECT_TRUE(t->findMarkers(load(path)).empty());
+}
+
+} // namespace
+} // namespace te
