@@ -1,0 +1,142 @@
+// Calibrator: camera intrinsics and lens distortion from views of a
+// chessboard or a ChArUco board (thesis §5.2.9: OpenCV's calibration with the
+// 9x6 chessboard), with the checks that make a calibration trustworthy.
+//
+// Each view offered with addView() is accepted or rejected with its reason:
+//  - pattern not found (chessboard: cv::findChessboardCorners; ChArUco:
+//    markers, then cv::aruco::interpolateCornersCharuco);
+//  - blurred: the edge width — pixels an edge of the board's squares takes
+//    to rise from 10 % to 90 % between a black and a white square, measured by
+//    cv::estimateChessboardSharpness on the found corners (ChArUco: on the
+//    largest complete block of at least 3x3 corners) — above maxEdgeWidth.
+//    Sharp photos measure 2–3 px; OpenCV suggests keeping views below about
+//    3 px; a Gaussian blur of sigma 2 px gives about 6 px;
+//  - too few corners (ChArUco, partly hidden board), or all on one line;
+//  - too similar to an accepted view (video and camera input: the corners
+//    moved less than minMotion of the image diagonal).
+// Chessboard corners are refined to sub-pixel accuracy with cv::cornerSubPix
+// in a window of a third of the closest corner spacing (a fixed 11x11 window
+// straddles neighbouring squares on small boards: RMS 1.2 px instead of 0.2 px
+// on a sample view); ChArUco corners are refined by OpenCV's interpolation.
+//
+// calibrate() fits cv::calibrateCamera to the accepted views, computes each
+// view's RMS reprojection error, drops views above outlierFactor x the median
+// (and above outlierMinError) and fits again, until none is dropped or
+// minViews remain. Nothing here writes files or parses text (see
+// CalibrationJob.hpp and CameraFile.hpp).
+//
+//   te::CalibratorOptions o;            // chessboard 9x6 inner corners, 25 mm squares
+//   te::Calibrator cal(o);
+//   for (auto& f : files) cal.addView(cv::imread(f), f);
+//   te::CalibrationResult r = cal.calibrate();   // te::Error if too few views
+#pragma once
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <thirdeye/calib/CoverageReport.hpp>
+#include <thirdeye/core/CameraIntrinsics.hpp>
+#include <vector>
+
+namespace te {
+
+enum class PatternType { Chessboard, Charuco };
+/// "chessboard", "charuco".
+const char* toString(PatternType type);
+
+struct CalibrationPattern {
+    PatternType type = PatternType::Chessboard;
+    /// Chessboard: inner corners (columns x rows; the thesis's 9x6 is a board
+    /// of 10x7 squares). ChArUco: squares (columns x rows), as in Board.hpp.
+    cv::Size size{9, 6};
+    double squareSize = 0.025; // m, side of one square (sets the units of the poses only)
+    double markerSize = 0.02;  // m, ChArUco marker side
+    std::string dictionary = "DICT_6X6_250"; // ChArUco markers
+
+    /// "chessboard 9x6 inner corners, square 25.0 mm".
+    std::string describe() const;
+    /// Corners of a complete view.
+    int cornerCount() const;
+};
+
+struct CalibratorOptions {
+    CalibrationPattern pattern;
+    double maxEdgeWidth = 4.0;    // px; blurrier views are rejected; 0 disables the check
+    int minCorners = 8;           // ChArUco: fewer corners and the view is rejected
+    int minViews = 3;             // fewer accepted views is an error
+    double outlierFactor = 2.0;   // drop views with error > factor x median; 0 disables
+    double outlierMinError = 0.5; // px; views below this error are never dropped
+    /// Fraction of the image diagonal that the corners must move (mean) from
+    /// every accepted view; 0 accepts near-duplicates (right for photos,
+    /// CalibrationJob uses 0.02 for video and camera frames).
+    double minMotion = 0;
+    bool fastCheck = false; // CALIB_CB_FAST_CHECK: quick reject of frames without a board
+    int flags = 0;          // cv::CALIB_* flags for cv::calibrateCamera
+    cv::Size coverageGrid{12, 9};
+};
+
+struct ViewReport {
+    enum class Status {
+        Accepted,
+        Unreadable,
+        NotFound,
+        Blurred,
+        TooFewCorners,
+        TooSimilar,
+        Outlier
+    };
+    std::string name;
+    Status status = Status::NotFound;
+    std::string reason;    // why it was rejected (empty when accepted)
+    int corners = 0;       // corners found
+    double edgeWidth = -1; // px, -1 when not measured
+    double error = -1; // px RMS reprojection error in the final fit (or the fit that dropped it)
+    bool used() const { return status == Status::Accepted; }
+};
+/// "accepted", "unreadable", "not found", "blurred", ...
+const char* toString(ViewReport::Status status);
+
+struct CalibrationResult {
+    CameraIntrinsics camera; // K, distortion (1xN), imageSize
+    double rms = 0;          // px, RMS over all corners of the used views
+    int flags = 0;
+    CalibrationPattern pattern;
+    std::vector<ViewReport> views; // every view offered, in order
+    int usedViews = 0;
+    int fits = 0;                // fits run (1 + refits after dropping outliers)
+    CoverageReport coverage;     // of the used views
+    std::string calibrationTime; // local time, ISO 8601
+};
+
+class Calibrator {
+public:
+    /// Throws te::Error for an impossible pattern (sizes, unknown dictionary).
+    explicit Calibrator(CalibratorOptions options);
+    ~Calibrator();
+    Calibrator(Calibrator&&) noexcept;
+    Calibrator& operator=(Calibrator&&) noexcept;
+
+    /// Looks for the pattern in `image` (8-bit grey, BGR or BGRA). Throws
+    /// te::Error when its size differs from the first view's.
+    const ViewReport& addView(const cv::Mat& image, const std::string& name);
+    /// Records a view that could not be read at all.
+    const ViewReport& addUnreadable(const std::string& name, const std::string& reason);
+
+    const std::vector<ViewReport>& views() const;
+    int acceptedViews() const;
+    cv::Size imageSize() const;
+    /// Coverage of the views accepted so far (live advice).
+    CoverageReport coverage() const;
+    const CalibratorOptions& options() const;
+
+    /// Fits the camera (see the top of this file). Throws te::Error when the
+    /// pattern was never found or fewer than minViews views were accepted,
+    /// listing why views were rejected and what to change.
+    CalibrationResult calibrate() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace te

@@ -1,0 +1,14 @@
+te_add_module(calib
+  SOURCES
+    AtomicFile.cpp        # all-or-nothing output files
+    MarkerFamily.cpp      # ArUco / AprilTag cell patterns
+    SheetLayout.cpp       # printable sheets: where everything goes (mm)
+    SheetWriter.cpp       # cairo: PDF, SVG, PNG; board .plf
+    ImageList.cpp         # files, globs, folders
+    CoverageReport.cpp    # where the corners are
+    Calibrator.cpp        # detection, checks, fit, outliers
+    CameraFile.cpp        # OpenCV FileStorage output
+    CalibrationJob.cpp    # what `thirdeye calibrate` runs
+  PUBLIC_LIBS thirdeye::core thirdeye::markers opencv_core opencv_aruco
+  PRIVATE_LIBS opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d
+               PkgConfig::cairo PkgConfig::apriltag)

@@ -1,0 +1,195 @@
+#include "AtomicFile.hpp"
+
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+#include <thirdeye/calib/CalibrationJob.hpp>
+#include <thirdeye/calib/CameraFile.hpp>
+#include <thirdeye/calib/ImageList.hpp>
+#include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/Log.hpp>
+#include <thirdeye/core/Stats.hpp>
+
+namespace te {
+namespace {
+
+std::string viewLine(const ViewReport& v) {
+    if (!v.used())
+        return "rejected: " + v.reason;
+    char buf[160];
+    if (v.edgeWidth >= 0)
+        std::snprintf(buf, sizeof buf, "accepted, %d corners, edge width %.1f px", v.corners,
+                      v.edgeWidth);
+    else
+        std::snprintf(buf, sizeof buf,
+                      "accepted, %d corners (sharpness not measured: no 3x3 block)", v.corners);
+    return buf;
+}
+
+void collectImages(const CalibrationJob& job, Calibrator& cal) {
+    const auto files = listImages(job.input.images);
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        const std::string name = files[i].filename().string();
+        const std::string tag =
+            "[" + std::to_string(i + 1) + "/" + std::to_string(files.size()) + "] " + name + ": ";
+        cv::Mat img = cv::imread(files[i].string(), cv::IMREAD_COLOR);
+        if (img.empty()) {
+            const auto& v = cal.addUnreadable(name, "cannot be read as an image");
+            logInfo("calibrate: " + tag + viewLine(v));
+            continue;
+        }
+        logInfo("calibrate: " + tag + viewLine(cal.addView(img, name)));
+    }
+}
+
+void collectVideo(const CalibrationJob& job, Calibrator& cal) {
+    cv::VideoCapture cap(job.input.video);
+    if (!cap.isOpened())
+        throw Error("video '" + job.input.video +
+                    "': cannot be opened (missing file or a format OpenCV cannot read)");
+    const int frames = static_cast<int>(cap.get(cv::CAP_PROP_FRAME_COUNT));
+    const int step =
+        job.input.frameStep > 0 ? job.input.frameStep : std::max(1, frames > 0 ? frames / 300 : 10);
+    logInfo("calibrate: video '" + job.input.video +
+            "': " + (frames > 0 ? std::to_string(frames) + " frames, " : std::string()) +
+            "examining every " + std::to_string(step) + (step == 1 ? "st" : "th") + " frame");
+    cv::Mat frame;
+    for (int index = 0;; ++index) {
+        if (index % step != 0) {
+            if (!cap.grab())
+                break;
+            continue;
+        }
+        if (!cap.read(frame) || frame.empty())
+            break;
+        const std::string name = "frame " + std::to_string(index);
+        const auto& v = cal.addView(frame, name);
+        // Only accepted views are worth a line each; rejections are counted.
+        if (v.used())
+            logInfo("calibrate: " + name + (frames > 0 ? "/" + std::to_string(frames) : "") + ": " +
+                    viewLine(v) + " (" + std::to_string(cal.acceptedViews()) + " views)");
+        else
+            logDebug("calibrate: " + name + ": " + viewLine(v));
+        if (cal.acceptedViews() >= job.input.maxViews) {
+            logInfo("calibrate: " + std::to_string(job.input.maxViews) +
+                    " views accepted (--max-views); stopping");
+            break;
+        }
+    }
+    if (cal.views().empty())
+        throw Error("video '" + job.input.video + "': no frame could be read");
+}
+
+void collectCamera(const CalibrationJob& job, Calibrator& cal) {
+    cv::VideoCapture cap(job.input.camera);
+    if (!cap.isOpened())
+        throw Error("camera " + std::to_string(job.input.camera) +
+                    ": cannot be opened; check that it is connected and not used by another "
+                    "program, or calibrate from images or --video");
+    logInfo("calibrate: camera " + std::to_string(job.input.camera) +
+            ": show the board from "
+            "different places and angles; collecting up to " +
+            std::to_string(job.input.maxViews) + " views for " +
+            std::to_string(static_cast<int>(job.input.duration)) + " s");
+    const double start = nowSeconds();
+    double last = -1e9;
+    cv::Mat frame;
+    int index = 0;
+    while (nowSeconds() - start < job.input.duration && cal.acceptedViews() < job.input.maxViews) {
+        if (!cap.read(frame) || frame.empty())
+            throw Error("camera " + std::to_string(job.input.camera) +
+                        ": stopped delivering frames");
+        ++index;
+        if (nowSeconds() - last < job.input.interval)
+            continue;
+        last = nowSeconds();
+        const auto& v = cal.addView(frame, "camera frame " + std::to_string(index));
+        if (v.used())
+            logInfo("calibrate: view " + std::to_string(cal.acceptedViews()) + ": " + viewLine(v) +
+                    "; " + cal.coverage().advice());
+    }
+}
+
+} // namespace
+
+std::filesystem::path coverageImagePath(const CalibrationJob& job) {
+    if (!job.coverageImage.empty())
+        return job.coverageImage;
+    std::filesystem::path p = job.output;
+    p.replace_extension();
+    p += ".coverage.png";
+    return p;
+}
+
+CalibrationResult runCalibration(const CalibrationJob& job) {
+    if (job.output.empty())
+        throw Error("no output file given; name the camera file with -o camera.yml");
+    checkCameraFileName(job.output);
+    requireOutputFolder(job.output, "output");
+    const std::filesystem::path coveragePath = coverageImagePath(job);
+    requireOutputFolder(coveragePath, "coverage image");
+
+    const int sources = (!job.input.images.empty() ? 1 : 0) + (!job.input.video.empty() ? 1 : 0) +
+                        (job.input.camera >= 0 ? 1 : 0);
+    if (sources == 0)
+        throw Error("no images found: give image files, a folder or a quoted glob, or --video "
+                    "FILE, or --camera INDEX");
+    if (sources > 1)
+        throw Error("give only one source: images, --video or --camera");
+    if (job.input.maxViews < 1)
+        throw Error("--max-views must be at least 1");
+
+    CalibratorOptions options = job.calibrator;
+    if (options.minMotion < 0)
+        options.minMotion = job.input.images.empty() ? 0.02 : 0.0;
+    if (!job.input.images.empty())
+        options.fastCheck = false;
+    else
+        options.fastCheck = true;
+    Calibrator cal(options);
+    logInfo("calibrate: looking for a " + options.pattern.describe());
+    if (!job.input.images.empty())
+        collectImages(job, cal);
+    else if (!job.input.video.empty())
+        collectVideo(job, cal);
+    else
+        collectCamera(job, cal);
+
+    logInfo("calibrate: " + std::to_string(cal.acceptedViews()) + " of " +
+            std::to_string(cal.views().size()) + " views accepted");
+    CalibrationResult result = cal.calibrate();
+
+    for (const auto& v : result.views) {
+        char buf[200];
+        if (v.used())
+            std::snprintf(buf, sizeof buf, "  %-24s %6.3f px", v.name.c_str(), v.error);
+        else
+            std::snprintf(buf, sizeof buf, "  %-24s not used: %s", v.name.c_str(),
+                          v.reason.c_str());
+        logInfo(std::string("calibrate:") + buf);
+    }
+    char summary[240];
+    std::snprintf(summary, sizeof summary,
+                  "calibrate: %d views, RMS reprojection error %.3f px; fx %.2f fy %.2f cx %.2f "
+                  "cy %.2f",
+                  result.usedViews, result.rms, result.camera.fx(), result.camera.fy(),
+                  result.camera.cx(), result.camera.cy());
+    logInfo(summary);
+    if (result.rms > 1.0)
+        logWarning("calibrate: RMS reprojection error " + std::to_string(result.rms) +
+                   " px is high (good calibrations reach 0.1-0.5 px): check that the pattern "
+                   "options match the printed board and that it lies flat");
+    logInfo("calibrate: " + result.coverage.summary() + "; " + result.coverage.advice());
+
+    AtomicFiles out;
+    out.add(job.output, cameraFileText(result, job.output));
+    std::vector<uchar> png;
+    if (!cv::imencode(".png", result.coverage.render(), png))
+        throw Error("coverage image '" + coveragePath.string() + "': PNG encoding failed");
+    out.add(coveragePath, std::string(png.begin(), png.end()));
+    out.commit();
+    logInfo("calibrate: wrote " + job.output.string() + " and " + coveragePath.string());
+    return result;
+}
+
+} // namespace te
