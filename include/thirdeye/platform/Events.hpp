@@ -1,0 +1,57 @@
+// Events: keyboard, mouse and window events delivered by a GlContext that
+// has a window (GlfwWindow). Headless contexts never call them.
+//
+// Key values for letters and digits are their ASCII codes ('A'..'Z',
+// '0'..'9'), so `key == te::Key('S')` reads naturally; the named keys below
+// cover what the framework binds. Callbacks are plain std::function members:
+// set the ones you need, leave the rest empty.
+//
+//   te::EventCallbacks cb;
+//   cb.key = [&](te::Key k, te::KeyAction a, int) { if (k == te::Key::Escape) quit = true; };
+//   context.setCallbacks(cb);
+#pragma once
+
+#include <functional>
+
+namespace te {
+
+enum class Key : int {
+    Unknown = -1,
+    Space = 32,
+    Escape = 256,
+    Enter,
+    Tab,
+    Backspace,
+    Right,
+    Left,
+    Down,
+    Up,
+    PageUp,
+    PageDown,
+    Home,
+    End,
+    F1 = 290, // F1..F12 are consecutive
+};
+
+/// Letters ('A'..'Z', upper case) and digits map to their ASCII code.
+constexpr Key keyFromChar(char c) {
+    return (c >= 'a' && c <= 'z') ? static_cast<Key>(c - 'a' + 'A') : static_cast<Key>(c);
+}
+
+enum class KeyAction { Press, Repeat, Release };
+enum class MouseButton { Left, Right, Middle, Other };
+
+/// Modifier bits passed with key and mouse events.
+enum KeyModifier : int { ModShift = 1, ModControl = 2, ModAlt = 4, ModSuper = 8 };
+
+struct EventCallbacks {
+    std::function<void(Key, KeyAction, int mods)> key{};
+    /// Button pressed (true) or released, at the cursor position (window pixels, y down).
+    std::function<void(MouseButton, bool pressed, double x, double y)> mouseButton{};
+    std::function<void(double x, double y)> mouseMove{};
+    std::function<void(double dx, double dy)> scroll{};
+    /// New framebuffer size in pixels.
+    std::function<void(int width, int height)> resize{};
+};
+
+} // namespace te

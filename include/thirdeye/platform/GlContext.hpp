@@ -1,0 +1,111 @@
+// GlContext: an OpenGL 3.3 core context made current on the calling thread —
+// either a window (GlfwWindow) or headless (EglContext, no display needed).
+// This is the only place that knows about windowing systems; render/ code
+// takes an already current context and never asks which kind it is.
+//
+// Ownership: the context owns its window/display; destroying it releases
+// both. One context per thread at a time; GL objects must be destroyed while
+// their context is alive and current.
+//
+//   te::ContextOptions o;
+//   o.mode = te::ContextMode::Auto;              // window when a display exists
+//   auto gl = te::createGlContext(o);            // throws te::Error with the reason
+//   std::cout << gl->info().renderer << '\n';    // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+//   while (!gl->shouldClose()) { ...draw...; gl->swapBuffers(); gl->pollEvents(); }
+#pragma once
+
+#include <memory>
+#include <opencv2/core/types.hpp>
+#include <string>
+#include <thirdeye/platform/Events.hpp>
+
+namespace te {
+
+enum class ContextMode { Auto, Window, Headless };
+/// "auto", "window", "headless"; throws te::Error listing them.
+ContextMode contextModeFromString(const std::string& name);
+const char* toString(ContextMode mode);
+
+struct WindowOptions {
+    int width = 1280; // framebuffer size in pixels (ignored when fullscreen)
+    int height = 720;
+    std::string title = "ThirdEye";
+    bool fullscreen = false; // on the primary monitor at its current video mode
+    bool vsync = true;       // swap interval 1 when true, 0 when false
+    bool resizable = true;
+    bool visible = true; // false for tests that only need the window's framebuffer
+};
+
+/// Which EGL platform a headless context uses.
+enum class EglPlatform {
+    Auto,        // surfaceless (Mesa), else device, else the default display
+    Surfaceless, // EGL_MESA_platform_surfaceless: Mesa, works without /dev/dri (llvmpipe)
+    Device,      // EGL_EXT_platform_device: a GPU chosen by index (NVIDIA, Mesa)
+    Default,     // eglGetDisplay(EGL_DEFAULT_DISPLAY)
+};
+/// "auto", "surfaceless", "device", "default"; throws te::Error listing them.
+EglPlatform eglPlatformFromString(const std::string& name);
+const char* toString(EglPlatform platform);
+
+struct EglOptions {
+    EglPlatform platform = EglPlatform::Auto;
+    int device = 0; // index into eglQueryDevicesEXT's list for EglPlatform::Device
+};
+
+struct ContextOptions {
+    ContextMode mode = ContextMode::Auto;
+    WindowOptions window{};
+    EglOptions egl{};
+    bool debug = false; // ask for a debug context (KHR_debug messages to te::log)
+};
+
+/// What the driver reports once the context is current.
+struct GlInfo {
+    std::string vendor, renderer, version, glsl;
+    std::string platform; // "EGL 1.5 surfaceless (Mesa Project)", "GLFW 3.3.8 X11 GLX"
+};
+
+class GlContext {
+public:
+    virtual ~GlContext() = default;
+    GlContext(const GlContext&) = delete;
+    GlContext& operator=(const GlContext&) = delete;
+
+    virtual void makeCurrent() = 0;
+    virtual bool isWindow() const = 0;
+    /// Size of the default framebuffer in pixels; headless contexts have
+    /// none (0 x 0) and render into framebuffer objects.
+    virtual cv::Size framebufferSize() const = 0;
+    /// Presents the default framebuffer (no-op headless).
+    virtual void swapBuffers() {}
+    /// Delivers pending window events to the callbacks (no-op headless).
+    virtual void pollEvents() {}
+    /// True once the user asked to close the window.
+    virtual bool shouldClose() const { return false; }
+    virtual void setTitle(const std::string& /*title*/) {}
+    /// Changes the swap interval (windows only).
+    virtual void setVsync(bool /*on*/) {}
+    void setCallbacks(EventCallbacks callbacks) { m_callbacks = std::move(callbacks); }
+    const EventCallbacks& callbacks() const { return m_callbacks; }
+
+    const GlInfo& info() const { return m_info; }
+
+protected:
+    GlContext() = default;
+    /// Fills info() from glGetString; call with the context current.
+    void queryInfo(std::string platform);
+
+    EventCallbacks m_callbacks;
+
+private:
+    GlInfo m_info;
+};
+
+/// True when a window system is reachable (DISPLAY or WAYLAND_DISPLAY set).
+bool displayAvailable();
+
+/// Creates the context `options.mode` asks for (Auto: a window when
+/// displayAvailable(), else headless) and makes it current.
+std::unique_ptr<GlContext> createGlContext(const ContextOptions& options);
+
+} // namespace te

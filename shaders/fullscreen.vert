@@ -1,0 +1,9 @@
+// A triangle covering the viewport, from gl_VertexID alone (draw 3 vertices
+// with an empty vertex array). vUv runs 0..1 over the viewport, y up.
+out vec2 vUv;
+
+void main() {
+    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+    vUv = p;
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}

@@ -1,0 +1,110 @@
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <epoxy/gl.h>
+#include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/Log.hpp>
+#include <thirdeye/platform/EglContext.hpp>
+#include <thirdeye/platform/GlContext.hpp>
+#include <thirdeye/platform/GlfwWindow.hpp>
+
+namespace te {
+
+namespace {
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return s;
+}
+
+std::string glString(GLenum name) {
+    const auto* s = glGetString(name);
+    return s ? reinterpret_cast<const char*>(s) : "";
+}
+
+} // namespace
+
+ContextMode contextModeFromString(const std::string& name) {
+    const std::string n = lower(name);
+    if (n == "auto")
+        return ContextMode::Auto;
+    if (n == "window")
+        return ContextMode::Window;
+    if (n == "headless")
+        return ContextMode::Headless;
+    throw Error("screen.mode: unknown mode '" + name + "'; use one of: auto, window, headless");
+}
+
+const char* toString(ContextMode mode) {
+    switch (mode) {
+    case ContextMode::Auto:
+        return "auto";
+    case ContextMode::Window:
+        return "window";
+    case ContextMode::Headless:
+        return "headless";
+    }
+    return "?";
+}
+
+EglPlatform eglPlatformFromString(const std::string& name) {
+    const std::string n = lower(name);
+    if (n == "auto")
+        return EglPlatform::Auto;
+    if (n == "surfaceless")
+        return EglPlatform::Surfaceless;
+    if (n == "device")
+        return EglPlatform::Device;
+    if (n == "default")
+        return EglPlatform::Default;
+    throw Error("screen.egl.platform: unknown platform '" + name +
+                "'; use one of: auto, surfaceless, device, default");
+}
+
+const char* toString(EglPlatform platform) {
+    switch (platform) {
+    case EglPlatform::Auto:
+        return "auto";
+    case EglPlatform::Surfaceless:
+        return "surfaceless";
+    case EglPlatform::Device:
+        return "device";
+    case EglPlatform::Default:
+        return "default";
+    }
+    return "?";
+}
+
+void GlContext::queryInfo(std::string platform) {
+    m_info.vendor = glString(GL_VENDOR);
+    m_info.renderer = glString(GL_RENDERER);
+    m_info.version = glString(GL_VERSION);
+    m_info.glsl = glString(GL_SHADING_LANGUAGE_VERSION);
+    m_info.platform = std::move(platform);
+    if (epoxy_gl_version() < 33)
+        throw Error("OpenGL context: got version " + m_info.version + " (" + m_info.renderer +
+                    "), ThirdEye needs OpenGL 3.3 core; update the graphics driver or use "
+                    "Mesa (llvmpipe)");
+}
+
+bool displayAvailable() {
+    const char* x = std::getenv("DISPLAY");
+    const char* w = std::getenv("WAYLAND_DISPLAY");
+    return (x && *x) || (w && *w);
+}
+
+std::unique_ptr<GlContext> createGlContext(const ContextOptions& options) {
+    ContextMode mode = options.mode;
+    if (mode == ContextMode::Auto)
+        mode = displayAvailable() ? ContextMode::Window : ContextMode::Headless;
+    if (mode == ContextMode::Window) {
+        if (!displayAvailable())
+            throw Error("screen.mode = window: no display (neither DISPLAY nor WAYLAND_DISPLAY is "
+                        "set); use screen.mode = headless (or --headless), or run under xvfb-run");
+        return std::make_unique<GlfwWindow>(options.window, options.debug);
+    }
+    return std::make_unique<EglContext>(options.egl, options.debug);
+}
+
+} // namespace te
