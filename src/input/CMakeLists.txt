@@ -9,8 +9,16 @@ te_add_module(input
     ParallelConverter.cpp
     Calibration.cpp
     SyntheticScene.cpp
+    FrameSource.cpp
+    ImageListSource.cpp
+    VideoSource.cpp
+    LiveSource.cpp
+    CameraSource.cpp
+    SyntheticSource.cpp
+    PrefetchSource.cpp
+    InputOptions.cpp
   PUBLIC_LIBS thirdeye::core opencv_core
-  PRIVATE_LIBS thirdeye::markers opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d
+  PRIVATE_LIBS thirdeye::config thirdeye::markers opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d
     opencv_aruco Threads::Threads)
 
 # The per-pixel loops (conversion kernels, scene maps) are written for the

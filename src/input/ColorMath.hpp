@@ -22,9 +22,9 @@ inline constexpr int kCRY = 269484, kCGY = 528482, kCBY = 102760;
 inline constexpr int kCRU = -155188, kCGU = -305135, kCBU = 460324;
 inline constexpr int kCGV = -385875, kCBV = -74448; // CRV == CBU
 
-// RGB -> GRAY, 14 fractional bits.
-inline constexpr int kGrayShift = 14;
-inline constexpr int kGR = 4899, kGG = 9617, kGB = 1868;
+// RGB -> GRAY, 15 fractional bits (OpenCV's RY15, GY15, BY15).
+inline constexpr int kGrayShift = 15;
+inline constexpr int kGR = 9798, kGG = 19235, kGB = 3735;
 
 inline std::uint8_t sat8(int v) {
     return static_cast<std::uint8_t>(std::clamp(v, 0, 255));

@@ -149,7 +149,7 @@ void packedRow(const std::uint8_t* s, std::uint8_t* d, int w) {
             o[ld.g] = g;
             o[ld.b] = b;
             if constexpr (ld.a >= 0)
-                o[ld.a] = 255;
+                o[ld.a] = ls.a >= 0 ? p[ls.a] : 255;
         }
     }
 }

@@ -44,6 +44,13 @@ std::uint8_t grayAt(const Frame& f, int x, int y) {
     return color::rgbToGray(c.r, c.g, c.b);
 }
 
+std::uint8_t alphaAt(const Frame& f, int x, int y) {
+    const detail::PackedLayout l = detail::packedLayout(f.format);
+    if (isYuv(f.format) || l.a < 0)
+        return 255;
+    return f.pixels.ptr<std::uint8_t>(y)[x * l.channels + l.a];
+}
+
 } // namespace
 
 void convertFrameReference(const Frame& src, PixelFormat to, Frame& dst) {
@@ -61,6 +68,10 @@ void convertFrameReference(const Frame& src, PixelFormat to, Frame& dst) {
     dst.pixels.create(storageSize(to, src.size), storageType(to));
     const int w = src.size.width, h = src.size.height;
 
+    if (to == src.format) { // same format: a copy, for every path
+        src.pixels.copyTo(dst.pixels);
+        return;
+    }
     if (isYuv(to)) {
         detail::encodeYuv([&](int x, int y) { return rgbAt(src, x, y); }, dst);
         return;
@@ -79,7 +90,7 @@ void convertFrameReference(const Frame& src, PixelFormat to, Frame& dst) {
             p[l.g] = c.g;
             p[l.b] = c.b;
             if (l.a >= 0)
-                p[l.a] = 255;
+                p[l.a] = alphaAt(src, x, y);
         }
     }
 }

@@ -13,9 +13,10 @@
 //    OpenCV's 20-bit fixed point: R = (1.164 (Y-16) + 1.596 (V-128)),
 //    G = 1.164 (Y-16) - 0.391 (U-128) - 0.813 (V-128), B = 1.164 (Y-16) +
 //    2.018 (U-128), i.e. COLOR_YUV2RGB_NV21 / _NV12 / _I420 / _YUYV.
-//  - RGB -> GRAY: 0.299 R + 0.587 G + 0.114 B in 14-bit fixed point (COLOR_BGR2GRAY).
+//  - RGB -> GRAY: 0.299 R + 0.587 G + 0.114 B in 15-bit fixed point (COLOR_BGR2GRAY).
 //  - YUV -> GRAY: the Y plane as it is (COLOR_YUV2GRAY_*).
-//  - GRAY -> RGB(A): replicated; alpha is always 255.
+//  - GRAY -> RGB(A): replicated. Alpha is copied from a source that has it
+//    (BGRA, RGBA), 255 otherwise.
 //  - RGB -> YUV (synthetic YUV frames, tests): BT.601 limited range with
 //    OpenCV's RGB2YUV coefficients; 4:2:0 and 4:2:2 chroma is computed from
 //    the rounded mean RGB of the 2x2 (or 2x1) block. Encoding has one

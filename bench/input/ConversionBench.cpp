@@ -1,0 +1,90 @@
+// NV21 -> RGBA / RGB / GRAY at 1920x1080: ms per frame (median) for the
+// scalar reference, the fast single-thread path (AVX2 and portable), the
+// parallel converter and OpenCV's cvtColor, next to a memcpy of the output
+// size measured in the same run. `--quick` for a short run (the CTest check).
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <thirdeye/core/Stats.hpp>
+#include <thirdeye/input/ParallelConverter.hpp>
+#include <thirdeye/input/PixelConversion.hpp>
+#include <thread>
+#include <vector>
+
+namespace {
+
+double medianMs(int runs, const std::function<void()>& fn) {
+    fn(); // warm caches and buffers
+    std::vector<double> ms;
+    for (int i = 0; i < runs; ++i) {
+        const double t = te::nowSeconds();
+        fn();
+        ms.push_back(1e3 * (te::nowSeconds() - t));
+    }
+    return te::percentile(ms, 50);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    bool quick = false;
+    for (int i = 1; i < argc; ++i) {
+        if (std::string(argv[i]) == "--quick")
+            quick = true;
+        else {
+            std::fprintf(stderr, "usage: %s [--quick]\n", argv[0]);
+            return 2;
+        }
+    }
+    const int runs = quick ? 3 : 200;
+    const int slowRuns = quick ? 1 : 9;
+    const cv::Size size(1920, 1080);
+    te::Frame src = te::makeFrame(te::PixelFormat::NV21, size);
+    cv::RNG(1).fill(src.pixels, cv::RNG::UNIFORM, 0, 256);
+    const int hw = std::max(1, int(std::thread::hardware_concurrency()));
+    te::ParallelConverter parallel(hw);
+    const int cvThreads = cv::getNumThreads();
+
+    std::printf("NV21 1920x1080 -> X, ms per frame (median of %d runs; reference: %d)\n", runs,
+                slowRuns);
+    std::printf("fast path on this CPU: %s; parallel: %d threads; OpenCV threads: %d\n",
+                te::conversionBackend(), hw, cvThreads);
+    std::printf("%-6s %9s %9s %9s %9s %9s %9s %9s %9s\n", "to", "memcpy", "reference", "fast",
+                "portable", "parallel", "cv 1thr", "cv", "fast/mcp");
+
+    struct Target {
+        const char* name;
+        te::PixelFormat format;
+        int code;
+    };
+    for (const Target& t : {Target{"rgba", te::PixelFormat::RGBA, cv::COLOR_YUV2RGBA_NV21},
+                            Target{"rgb", te::PixelFormat::RGB, cv::COLOR_YUV2RGB_NV21},
+                            Target{"gray", te::PixelFormat::GRAY, cv::COLOR_YUV2GRAY_NV21}}) {
+        te::Frame dst;
+        te::convertFrame(src, t.format, dst);
+        const std::size_t bytes = dst.pixels.total() * dst.pixels.elemSize();
+        std::vector<unsigned char> a(bytes, 1), b(bytes);
+        const double mcp = medianMs(runs, [&] { std::memcpy(b.data(), a.data(), bytes); });
+        const double ref =
+            medianMs(slowRuns, [&] { te::convertFrameReference(src, t.format, dst); });
+        const double fast = medianMs(runs, [&] { te::convertFrame(src, t.format, dst); });
+        const bool was = te::detail::setUseAvx2(false);
+        const double portable = medianMs(runs, [&] { te::convertFrame(src, t.format, dst); });
+        te::detail::setUseAvx2(was);
+        const double par = medianMs(runs, [&] { parallel.convert(src, t.format, dst); });
+        cv::Mat out;
+        cv::setNumThreads(1);
+        const double cv1 = medianMs(runs, [&] { cv::cvtColor(src.pixels, out, t.code); });
+        cv::setNumThreads(cvThreads);
+        const double cvn = medianMs(runs, [&] { cv::cvtColor(src.pixels, out, t.code); });
+        std::printf("%-6s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.2f\n", t.name, mcp, ref,
+                    fast, portable, par, cv1, cvn, fast / mcp);
+        std::printf("%-6s  ratios to memcpy: reference %.1fx, fast %.2fx, portable %.2fx, "
+                    "parallel %.2fx, cvtColor 1 thread %.2fx, cvtColor %.2fx\n",
+                    "", ref / mcp, fast / mcp, portable / mcp, par / mcp, cv1 / mcp, cvn / mcp);
+    }
+    return 0;
+}

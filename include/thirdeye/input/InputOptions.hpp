@@ -1,0 +1,61 @@
+// InputOptions: the `input` group of the configuration (thesis Program 6 plus
+// what ThirdEye adds), and the factory that turns it into a FrameSource.
+//
+//   input = {
+//       mode = synthetic;            # camera | video | image | synthetic
+//       cameraindex = 0;
+//       size = { width = 1920; height = 1080; }
+//       videofile = video_fhd_01.mp4;
+//       imagelist = an_image.jpg, image_hd.png;
+//       synthetic = { trajectory = { mode = sweep; } }
+//   }
+//
+// declareInputParameters() declares every key (defaults, ranges, units,
+// docs: see docs/configuration.md); inputOptions() reads a validated list
+// back; makeFrameSource() opens the chosen source (te::Error when it cannot).
+//
+//   te::InputOptions o = te::inputOptions(config);
+//   std::unique_ptr<te::FrameSource> source = te::makeFrameSource(o);
+#pragma once
+
+#include <memory>
+#include <string>
+#include <thirdeye/input/FrameSource.hpp>
+#include <thirdeye/input/SyntheticScene.hpp>
+#include <vector>
+
+namespace te {
+
+class Schema;
+class ParameterList;
+
+struct InputOptions {
+    enum class Mode { Camera, Video, Image, Synthetic };
+    Mode mode = Mode::Synthetic;
+    int cameraIndex = 0;
+    cv::Size size{1920, 1080}; // camera: requested; synthetic: rendered; files: as stored
+    double fps = 30;           // camera: requested; synthetic and images: nominal rate
+    std::string videoFile;
+    std::vector<std::string> imageList;
+    bool loop = false; // files and synthetic: start again at the end
+    OnError onError = OnError::Error;
+    /// Frames are delivered in this format (converted from what was decoded).
+    PixelFormat pixelFormat = PixelFormat::BGR;
+    bool prefetch = false;            // files and synthetic: read the next frame on a thread
+    bool imageRepeat = false;         // image: repeat the current image until switched
+    double cameraTimeout = 2;         // camera: seconds without a frame before it counts as stopped
+    std::int64_t syntheticFrames = 0; // synthetic: frames in the stream (0 = endless)
+    SyntheticOptions synthetic;       // size, fps and pixelFormat are taken from above
+};
+
+/// "camera", "video", "image", "synthetic".
+const char* toString(InputOptions::Mode mode);
+
+void declareInputParameters(Schema& schema);
+InputOptions inputOptions(const ParameterList& pl);
+
+/// Opens the source `options.mode` names, delivering options.pixelFormat,
+/// wrapped in a PrefetchSource when options.prefetch (files, synthetic).
+std::unique_ptr<FrameSource> makeFrameSource(const InputOptions& options);
+
+} // namespace te
