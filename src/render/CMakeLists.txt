@@ -4,6 +4,7 @@
 # Every file in shaders/ is embedded as a raw string literal (EmbeddedShaders.hpp).
 file(GLOB _te_shader_files CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag
+  ${PROJECT_SOURCE_DIR}/shaders/effects/*.vert ${PROJECT_SOURCE_DIR}/shaders/effects/*.frag ${PROJECT_SOURCE_DIR}/shaders/effects/*.glsl
   ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 set(_te_shader_cpp ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaderData.cpp)
 add_custom_command(OUTPUT ${_te_shader_cpp}
