@@ -27,7 +27,10 @@ constexpr int kPaper = 235; // white of the printed sheet
 constexpr int kInk = 22;    // black of the printed marker
 constexpr int kTexelsPerMetre = 2500;
 const cv::Scalar kBackground(52, 48, 46); // the room beyond the table (BGR)
-constexpr int kNoisePad = 64;             // noise tile margin for the per-frame offset
+// Noise comes from one tile of Gaussian samples made at start, read at a
+// per-frame random offset with wrap-around (a fresh field per frame would
+// cost more than the rest of the frame).
+constexpr int kNoiseTileWidth = 1024, kNoiseTileHeight = 512;
 constexpr int kMaxCellTexels = 512;
 // Marker texels per sample in the most compressed direction: below 1 the
 // bitmap is never undersampled (measured edge error: 0.05 px worst at 0.7,
@@ -100,6 +103,84 @@ std::string num(double v) {
     std::ostringstream s;
     s << v;
     return s.str();
+}
+
+/// sin(2 pi t), from a table (the wood texture needs millions of them).
+double sinTurns(double t) {
+    static constexpr int kN = 4096;
+    static const std::vector<double> table = [] {
+        std::vector<double> v(kN + 1);
+        for (int i = 0; i <= kN; ++i)
+            v[i] = std::sin(2 * kPi * i / kN);
+        return v;
+    }();
+    const double f = (t - std::floor(t)) * kN;
+    const int i = std::min(int(f), kN - 1);
+    return table[i] + (table[i + 1] - table[i]) * (f - i);
+}
+
+/// A 3x3 projective map in floats, passed by value so the loops below hold
+/// it in registers (nothing they write can alias it).
+struct Projective {
+    float t0, t1, t2, t3, t4, t5, t6, t7, t8;
+    explicit Projective(const cv::Matx33d& T)
+        : t0(float(T(0, 0))), t1(float(T(0, 1))), t2(float(T(0, 2))), t3(float(T(1, 0))),
+          t4(float(T(1, 1))), t5(float(T(1, 2))), t6(float(T(2, 0))), t7(float(T(2, 1))),
+          t8(float(T(2, 2))) {}
+};
+
+/// One map entry: the texel (x, y) that ray/pixel (a, b) sees, or (-lim,
+/// -lim) (outside every texture) when the plane is behind the camera.
+inline void mapEntry(const Projective& h, float a, float b, float lim, float* __restrict out) {
+    const float w = h.t6 * a + h.t7 * b + h.t8;
+    const bool hit = w > 1e-12f;
+    const float iw = 1.0f / (hit ? w : 1.0f);
+    float x = (h.t0 * a + h.t1 * b + h.t2) * iw, y = (h.t3 * a + h.t4 * b + h.t5) * iw;
+    x = x < lim ? x : lim;
+    x = x > -lim ? x : -lim;
+    y = y < lim ? y : lim;
+    y = y > -lim ? y : -lim;
+    out[0] = hit ? x : -lim;
+    out[1] = hit ? y : -lim;
+}
+
+/// Map for n interleaved rays (xn, yn).
+void mapRays(const float* __restrict rays, float* __restrict map, int n, Projective h, float lim) {
+    for (int x = 0; x < n; ++x)
+        mapEntry(h, rays[2 * x], rays[2 * x + 1], lim, map + 2 * x);
+}
+
+/// Map for n pixel positions (u0 + x du, v) (no distortion: h includes K^-1).
+void mapPixels(float u0, float du, float v, float* __restrict map, int n, Projective h, float lim) {
+    for (int x = 0; x < n; ++x)
+        mapEntry(h, u0 + float(x) * du, v, lim, map + 2 * x);
+}
+
+void applyGain(std::uint8_t* __restrict p, const std::uint16_t* __restrict g, int n) {
+    for (int x = 0; x < n; ++x) {
+        const unsigned v = (unsigned(p[x]) * g[x] + 2048u) >> 12;
+        p[x] = static_cast<std::uint8_t>(v < 255u ? v : 255u);
+    }
+}
+
+void addNoise(std::uint8_t* __restrict p, const std::int16_t* __restrict noise, int n) {
+    for (int x = 0; x < n; ++x) {
+        int v = int(p[x]) + noise[x];
+        v = v < 0 ? 0 : v;
+        p[x] = static_cast<std::uint8_t>(v > 255 ? 255 : v);
+    }
+}
+
+/// True when the plane lies in front of the camera over the whole rectangle
+/// (x0, y0, x1, y1) of the homography's input: its w is affine there, so the
+/// corners decide.
+bool inFront(const cv::Matx33d& T, const cv::Vec4d& rect) {
+    for (int c = 0; c < 4; ++c) {
+        const double x = c & 1 ? rect[2] : rect[0], y = c & 2 ? rect[3] : rect[1];
+        if (!(T(2, 0) * x + T(2, 1) * y + T(2, 2) > 1e-12))
+            return false;
+    }
+    return true;
 }
 
 struct MarkerArt {
@@ -315,22 +396,23 @@ struct SyntheticScene::Impl {
         }
         const cv::Vec3d base(52, 98, 150); // BGR of a mid-brown wood
         table.create(th, tw, CV_8UC3);
-        for (int y = 0; y < th; ++y) {
-            const int p = int(y / plank);
-            const double inPlank = y - p * plank;
-            const bool seam = inPlank < 2.0;
-            for (int x = 0; x < tw; ++x) {
-                const double w = warp.at<float>(y, x), f = fibre.at<float>(y, x);
-                const double ring =
-                    0.5 + 0.5 * std::sin(2 * kPi * (inPlank / 55.0 + 1.6 * w + phase[p]));
-                double v = tint[p] * (0.78 + 0.16 * ring * ring + 0.06 * f);
-                if (seam)
-                    v *= 0.45;
-                table.at<cv::Vec3b>(y, x) = cv::Vec3b(cv::saturate_cast<uchar>(base[0] * v),
-                                                      cv::saturate_cast<uchar>(base[1] * v),
-                                                      cv::saturate_cast<uchar>(base[2] * v));
+        cv::parallel_for_(cv::Range(0, th), [&](const cv::Range& r) {
+            for (int y = r.start; y < r.end; ++y) {
+                const int p = int(y / plank);
+                const double inPlank = y - p * plank;
+                const double shade = tint[p] * (inPlank < 2.0 ? 0.45 : 1.0); // dark seams
+                const float* wr = warp.ptr<float>(y);
+                const float* fr = fibre.ptr<float>(y);
+                uchar* out = table.ptr<uchar>(y);
+                for (int x = 0; x < tw; ++x) {
+                    const double ring =
+                        0.5 + 0.5 * sinTurns(inPlank / 55.0 + 1.6 * wr[x] + phase[p]);
+                    const double v = shade * (0.78 + 0.16 * ring * ring + 0.06 * fr[x]);
+                    for (int c = 0; c < 3; ++c)
+                        out[3 * x + c] = cv::saturate_cast<uchar>(base[c] * v);
+                }
             }
-        }
+        });
     }
 
     void buildRays() {
@@ -359,20 +441,24 @@ struct SyntheticScene::Impl {
         const auto& d = o.degrade;
         const int W = width(), H = height();
         if (d.exposure != 0 || d.gradient > 0) {
-            gain.create(H, W, CV_16UC1);
+            gain.create(H, W, CV_16UC3); // per channel, so applying it is one flat loop
             const double g0 = std::pow(2.0, d.exposure);
             const double ca = std::cos(rad(d.gradientAngle)), sa = std::sin(rad(d.gradientAngle));
             const double half = 0.5 * std::hypot(W, H);
-            for (int y = 0; y < H; ++y)
-                for (int x = 0; x < W; ++x) {
-                    const double ramp = ((x - W / 2.0) * ca + (y - H / 2.0) * sa) / half;
-                    const double g = std::clamp(g0 * (1 + d.gradient * ramp), 0.0, 15.0);
-                    gain.at<std::uint16_t>(y, x) =
-                        static_cast<std::uint16_t>(std::lround(g * 4096));
+            cv::parallel_for_(cv::Range(0, H), [&](const cv::Range& r) {
+                for (int y = r.start; y < r.end; ++y) {
+                    std::uint16_t* row = gain.ptr<std::uint16_t>(y);
+                    for (int x = 0; x < W; ++x) {
+                        const double ramp = ((x - W / 2.0) * ca + (y - H / 2.0) * sa) / half;
+                        const double g = std::clamp(g0 * (1 + d.gradient * ramp), 0.0, 15.0);
+                        const auto q = static_cast<std::uint16_t>(g * 4096 + 0.5);
+                        row[3 * x] = row[3 * x + 1] = row[3 * x + 2] = q;
+                    }
                 }
+            });
         }
         if (d.noise > 0) {
-            noise.create(H + kNoisePad, W + kNoisePad, CV_16SC3);
+            noise.create(kNoiseTileHeight, kNoiseTileWidth, CV_16SC3);
             cv::RNG rng(o.seed * 104729 + 3);
             rng.fill(noise, cv::RNG::NORMAL, 0, d.noise);
         }
@@ -471,26 +557,20 @@ struct SyntheticScene::Impl {
         const cv::Matx33d A(tpm, 0, o.tableWidth / 2 * tpm - 0.5, 0, -tpm,
                             o.tableHeight / 2 * tpm - 0.5, 0, 0, 1);
         const cv::Matx33d T = A * rayToPlane(worldToCamera);
-        const float t[9] = {float(T(0, 0)), float(T(0, 1)), float(T(0, 2)),
-                            float(T(1, 0)), float(T(1, 1)), float(T(1, 2)),
-                            float(T(2, 0)), float(T(2, 1)), float(T(2, 2))};
+        if (dist.none && inFront(T * Kinv, {0, 0, double(W - 1), double(H - 1)})) {
+            // A pinhole view of a plane is one homography: let OpenCV walk it
+            // (same fixed-point sampling as remap, no map in memory).
+            cv::warpPerspective(table, bgr, cv::Mat(T * Kinv), o.size,
+                                cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT,
+                                kBackground);
+            return;
+        }
+        const Projective h(T);
         const float lim = float(std::max(table.cols, table.rows) + 16);
         tableMap.create(H, W, CV_32FC2);
         cv::parallel_for_(cv::Range(0, H), [&](const cv::Range& r) {
-            for (int y = r.start; y < r.end; ++y) {
-                const cv::Vec2f* ray = rays.ptr<cv::Vec2f>(y + 1) + 1;
-                float* m = tableMap.ptr<float>(y);
-                for (int x = 0; x < W; ++x) {
-                    const float xn = ray[x][0], yn = ray[x][1];
-                    const float w = t[6] * xn + t[7] * yn + t[8];
-                    const float a = t[0] * xn + t[1] * yn + t[2];
-                    const float b = t[3] * xn + t[4] * yn + t[5];
-                    const bool hit = w > 1e-12f;
-                    const float iw = hit ? 1.0f / w : 0.0f;
-                    m[2 * x] = hit ? std::clamp(a * iw, -lim, lim) : -lim;
-                    m[2 * x + 1] = hit ? std::clamp(b * iw, -lim, lim) : -lim;
-                }
-            }
+            for (int y = r.start; y < r.end; ++y)
+                mapRays(rays.ptr<float>(y + 1) + 2, tableMap.ptr<float>(y), W, h, lim);
         });
         cv::remap(table, bgr, tableMap, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
                   kBackground);
@@ -566,40 +646,54 @@ struct SyntheticScene::Impl {
         const double c0 = qt + side / 2.0 - 0.5;
         const cv::Matx33d A(1 / texel, 0, c0, 0, -1 / texel, c0, 0, 0, 1);
         cv::Matx33d T = A * rayToPlane(markerToCamera);
+        cv::Mat super = scratch(superBuf, rh * S, rw * S, CV_8UC2);
+        // Supersample (sx, sy) of the region <-> image point (u, v).
+        const cv::Matx33d fromSample(1.0 / S, 0, rx0 + 0.5 / S - 0.5, 0, 1.0 / S,
+                                     ry0 + 0.5 / S - 0.5, 0, 0, 1);
+        if (dist.none && inFront(T * Kinv * fromSample, {0, 0, rw * S - 1.0, rh * S - 1.0})) {
+            cv::warpPerspective(tex, super, cv::Mat(T * Kinv * fromSample), super.size(),
+                                cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT,
+                                cv::Scalar(0, 0));
+        } else {
+            remapMarker(T, tex, rx0, ry0, rw, rh, super);
+        }
+        composite(super, rx0, ry0, rw, rh);
+    }
+
+    /// The general path: a map of every supersample's texel, then remap.
+    void remapMarker(cv::Matx33d T, const cv::Mat& tex, int rx0, int ry0, int rw, int rh,
+                     cv::Mat& super) {
+        const int S = o.supersample;
+        // Without distortion, pixels map to texels by one homography; it
+        // works on region-relative pixels so the floats keep their precision.
         if (dist.none)
-            T = T * Kinv; // pixel coordinates straight to texels
-        const float t[9] = {float(T(0, 0)), float(T(0, 1)), float(T(0, 2)),
-                            float(T(1, 0)), float(T(1, 1)), float(T(1, 2)),
-                            float(T(2, 0)), float(T(2, 1)), float(T(2, 2))};
+            T = T * Kinv * cv::Matx33d(1, 0, rx0, 0, 1, ry0, 0, 0, 1);
+        const Projective h(T);
         const float lim = float(tex.cols + 16);
 
         cv::Mat map = scratch(mapBuf, rh * S, rw * S, CV_32FC2);
         cv::parallel_for_(cv::Range(0, rh * S), [&](const cv::Range& r) {
+            const float du = 1.0f / S, u0 = 0.5f / S - 0.5f;
             for (int sy = r.start; sy < r.end; ++sy) {
-                const double v = ry0 + (sy + 0.5) / S - 0.5;
                 float* m = map.ptr<float>(sy);
+                const float v = (sy + 0.5f) / S - 0.5f;
+                if (dist.none) {
+                    mapPixels(u0, du, v, m, rw * S, h, lim);
+                    continue;
+                }
                 for (int sx = 0; sx < rw * S; ++sx) {
-                    const double u = rx0 + (sx + 0.5) / S - 0.5;
-                    float xn, yn;
-                    if (dist.none) {
-                        xn = float(u), yn = float(v);
-                    } else {
-                        const cv::Vec2f ray = rayAt(u, v);
-                        xn = ray[0], yn = ray[1];
-                    }
-                    const float w = t[6] * xn + t[7] * yn + t[8];
-                    const bool hit = w > 1e-12f;
-                    const float iw = hit ? 1.0f / w : 0.0f;
-                    m[2 * sx] =
-                        hit ? std::clamp((t[0] * xn + t[1] * yn + t[2]) * iw, -lim, lim) : -lim;
-                    m[2 * sx + 1] =
-                        hit ? std::clamp((t[3] * xn + t[4] * yn + t[5]) * iw, -lim, lim) : -lim;
+                    const cv::Vec2f ray = rayAt(rx0 + u0 + sx * du, ry0 + v);
+                    mapEntry(h, ray[0], ray[1], lim, m + 2 * sx);
                 }
             }
         });
-        cv::Mat super = scratch(superBuf, rh * S, rw * S, CV_8UC2);
         cv::remap(tex, super, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
                   cv::Scalar(0, 0));
+    }
+
+    /// Box-filters the supersampled sheet to pixels and lays it over the table.
+    void composite(const cv::Mat& super, int rx0, int ry0, int rw, int rh) {
+        const int S = o.supersample;
         cv::Mat sheet = super;
         if (S > 1) {
             sheet = scratch(areaBuf, rh, rw, CV_8UC2);
@@ -625,15 +719,8 @@ struct SyntheticScene::Impl {
         const int W = width(), H = height();
         if (!gain.empty()) {
             cv::parallel_for_(cv::Range(0, H), [&](const cv::Range& r) {
-                for (int y = r.start; y < r.end; ++y) {
-                    uchar* p = bgr.ptr<uchar>(y);
-                    const std::uint16_t* g = gain.ptr<std::uint16_t>(y);
-                    for (int x = 0; x < W; ++x)
-                        for (int c = 0; c < 3; ++c) {
-                            const unsigned v = (unsigned(p[3 * x + c]) * g[x] + 2048u) >> 12;
-                            p[3 * x + c] = static_cast<uchar>(std::min(v, 255u));
-                        }
-                }
+                for (int y = r.start; y < r.end; ++y)
+                    applyGain(bgr.ptr<uchar>(y), gain.ptr<std::uint16_t>(y), 3 * W);
             });
         }
         if (!defocusKernel.empty()) {
@@ -647,13 +734,18 @@ struct SyntheticScene::Impl {
         if (!noise.empty()) {
             // One noise field made at start, read at a per-frame offset.
             Rng rng = frameRng(o.seed, index, 2);
-            const int ox = int(rng.next() % kNoisePad), oy = int(rng.next() % kNoisePad);
+            const int ox = int(rng.next() % kNoiseTileWidth);
+            const int oy = int(rng.next() % kNoiseTileHeight);
             cv::parallel_for_(cv::Range(0, H), [&](const cv::Range& r) {
                 for (int y = r.start; y < r.end; ++y) {
                     uchar* p = bgr.ptr<uchar>(y);
-                    const short* n = noise.ptr<short>(y + oy) + 3 * ox;
-                    for (int x = 0; x < 3 * W; ++x)
-                        p[x] = static_cast<uchar>(std::clamp(int(p[x]) + n[x], 0, 255));
+                    const std::int16_t* n = noise.ptr<std::int16_t>((y + oy) % kNoiseTileHeight);
+                    for (int x = 0; x < W;) {
+                        const int off = (x + ox) % kNoiseTileWidth;
+                        const int len = std::min(W - x, kNoiseTileWidth - off);
+                        addNoise(p + 3 * x, n + 3 * off, 3 * len);
+                        x += len;
+                    }
                 }
             });
         }
