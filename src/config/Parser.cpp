@@ -192,10 +192,10 @@ private:
                 advance();
             }
             std::string error;
-            auto v = classifyBare(m_text.substr(first.begin, end - first.begin), error);
-            if (!v)
+            Value v;
+            if (!classifyBare(m_text.substr(first.begin, end - first.begin), v, error))
                 fail(error, first.begin);
-            return std::move(*v);
+            return v;
         }
         case TokenKind::LBracket: {
             const Token open = m_tok;

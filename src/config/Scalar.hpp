@@ -11,9 +11,9 @@
 namespace te::plf {
 
 /// The value of bare text: int, float or bool when the whole text is one,
-/// otherwise the string itself. Sets `error` (and returns nullopt) for a
-/// number that does not fit (integers are 64-bit, floats double).
-std::optional<Value> classifyBare(std::string_view text, std::string& error);
+/// otherwise the string itself. Returns false and sets `error` for a number
+/// that does not fit (integers are 64-bit, floats double).
+bool classifyBare(std::string_view text, Value& out, std::string& error);
 
 /// Shortest text that parses back to exactly `v`, always with '.' or 'e'.
 std::string formatFloat(double v);

@@ -161,11 +161,11 @@ std::string_view unsign(std::string_view s) {
 
 } // namespace
 
-std::optional<Value> classifyBare(std::string_view text, std::string& error) {
-    if (text == "true")
-        return Value(true);
-    if (text == "false")
-        return Value(false);
+bool classifyBare(std::string_view text, Value& out, std::string& error) {
+    if (text == "true" || text == "false") {
+        out = Value(text == "true");
+        return true;
+    }
     if (looksInt(text)) {
         const auto digits = unsign(text);
         std::int64_t v = 0;
@@ -174,9 +174,10 @@ std::optional<Value> classifyBare(std::string_view text, std::string& error) {
             error = "integer " + std::string(text) +
                     " is out of range (integers are 64-bit: -9223372036854775808 to "
                     "9223372036854775807)";
-            return std::nullopt;
+            return false;
         }
-        return Value(v);
+        out = Value(v);
+        return true;
     }
     if (looksFloat(text)) {
         const auto digits = unsign(text);
@@ -185,11 +186,13 @@ std::optional<Value> classifyBare(std::string_view text, std::string& error) {
         if (r.ec != std::errc() || r.ptr != digits.data() + digits.size() || !std::isfinite(v)) {
             error =
                 "number " + std::string(text) + " is out of the range of a double-precision float";
-            return std::nullopt;
+            return false;
         }
-        return Value(v);
+        out = Value(v);
+        return true;
     }
-    return Value(std::string(text));
+    out = Value(std::string(text));
+    return true;
 }
 
 std::string formatNumber(double v) {
@@ -221,8 +224,8 @@ bool canBeBare(std::string_view s) {
             return false;
     }
     std::string error;
-    const auto v = classifyBare(s, error);
-    return v && v->type() == ValueType::String;
+    Value v;
+    return classifyBare(s, v, error) && v.type() == ValueType::String;
 }
 
 std::string quote(std::string_view s) {
