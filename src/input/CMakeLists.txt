@@ -23,5 +23,5 @@ te_add_module(input
 
 # The per-pixel loops (conversion kernels, scene maps) are written for the
 # auto-vectoriser; -O3 lets it work even in RelWithDebInfo builds.
-set_source_files_properties(ConvertFast.cpp SyntheticScene.cpp
+set_source_files_properties(ConvertFast.cpp ConvertAvx2.cpp SyntheticScene.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")

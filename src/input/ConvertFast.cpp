@@ -17,31 +17,56 @@ namespace {
 
 std::atomic<bool> g_useAvx2{true};
 
-/// Portable 4:2:0 row pair, pixels [x0, width).
+/// Portable 4:2:0 kernels, written for the auto-vectoriser: the chroma
+/// terms of a chunk of pixels first (one per pixel), then plain per-pixel
+/// loops over each row. Same integers as the reference.
+constexpr int kChunk = 256; // pixels per chunk (the terms live on the stack)
+
+void chromaTerms(const std::uint8_t* __restrict u, const std::uint8_t* __restrict v, int cStep,
+                 int n, std::int32_t* __restrict ru, std::int32_t* __restrict gu,
+                 std::int32_t* __restrict bu) {
+    for (int i = 0; i < (n + 1) / 2; ++i) {
+        const int uu = u[i * cStep] - 128, vv = v[i * cStep] - 128;
+        const int r = color::kHalf + color::kCVR * vv;
+        const int g = color::kHalf + color::kCVG * vv + color::kCUG * uu;
+        const int b = color::kHalf + color::kCUB * uu;
+        ru[2 * i] = ru[2 * i + 1] = r;
+        gu[2 * i] = gu[2 * i + 1] = g;
+        bu[2 * i] = bu[2 * i + 1] = b;
+    }
+}
+
+inline int clamp255(int v) {
+    return v < 0 ? 0 : (v > 255 ? 255 : v);
+}
+
+template <int Channels, bool Bgr>
+void lumaRow(const std::uint8_t* __restrict y, const std::int32_t* __restrict ru,
+             const std::int32_t* __restrict gu, const std::int32_t* __restrict bu,
+             std::uint8_t* __restrict d, int n) {
+    constexpr int R = Bgr ? 2 : 0, B = Bgr ? 0 : 2;
+    for (int x = 0; x < n; ++x) {
+        const int yy = (y[x] > 16 ? y[x] - 16 : 0) * color::kCY;
+        d[Channels * x + R] = std::uint8_t(clamp255((yy + ru[x]) >> color::kShift));
+        d[Channels * x + 1] = std::uint8_t(clamp255((yy + gu[x]) >> color::kShift));
+        d[Channels * x + B] = std::uint8_t(clamp255((yy + bu[x]) >> color::kShift));
+        if constexpr (Channels == 4)
+            d[Channels * x + 3] = 255;
+    }
+}
+
+/// Pixels [x0, width) of a row pair (x0 even).
 template <int Channels, bool Bgr>
 void rowPairPortable(const std::uint8_t* y0, const std::uint8_t* y1, const std::uint8_t* u,
                      const std::uint8_t* v, int cStep, std::uint8_t* d0, std::uint8_t* d1, int x0,
                      int width) {
-    constexpr int R = Bgr ? 2 : 0, B = Bgr ? 0 : 2;
-    for (int x = x0; x < width; x += 2) {
+    std::int32_t ru[kChunk], gu[kChunk], bu[kChunk];
+    for (int x = x0; x < width; x += kChunk) {
+        const int n = std::min(kChunk, width - x);
         const int c = (x / 2) * cStep;
-        const int uu = u[c] - 128, vv = v[c] - 128;
-        const int ruv = color::kHalf + color::kCVR * vv;
-        const int guv = color::kHalf + color::kCVG * vv + color::kCUG * uu;
-        const int buv = color::kHalf + color::kCUB * uu;
-        const std::uint8_t* ys[2] = {y0, y1};
-        std::uint8_t* ds[2] = {d0, d1};
-        for (int row = 0; row < 2; ++row) {
-            for (int k = 0; k < 2; ++k) {
-                const int yy = std::max(0, ys[row][x + k] - 16) * color::kCY;
-                std::uint8_t* p = ds[row] + (x + k) * Channels;
-                p[R] = color::sat8((yy + ruv) >> color::kShift);
-                p[1] = color::sat8((yy + guv) >> color::kShift);
-                p[B] = color::sat8((yy + buv) >> color::kShift);
-                if constexpr (Channels == 4)
-                    p[3] = 255;
-            }
-        }
+        chromaTerms(u + c, v + c, cStep, n, ru, gu, bu);
+        lumaRow<Channels, Bgr>(y0 + x, ru, gu, bu, d0 + x * Channels, n);
+        lumaRow<Channels, Bgr>(y1 + x, ru, gu, bu, d1 + x * Channels, n);
     }
 }
 

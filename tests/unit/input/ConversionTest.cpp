@@ -1,5 +1,6 @@
 #include <atomic>
 #include <gtest/gtest.h>
+#include <memory>
 #include <opencv2/imgproc.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/input/FrameMailbox.hpp>
@@ -161,7 +162,7 @@ TEST(Conversion, EncodingRoundTripsApproximately) {
 
 // ---------------------------------------------- fast and parallel = reference
 
-const std::vector<cv::Size> kEven = {{2, 2}, {16, 2}, {18, 4}, {34, 6}, {50, 38}, {640, 480}};
+const std::vector<cv::Size> kEven = {{2, 2}, {16, 2}, {18, 4}, {34, 6}, {50, 38}, {322, 242}};
 const std::vector<cv::Size> kOdd = {{1, 1}, {3, 5}, {31, 17}, {33, 8}, {2, 3}, {66, 7}};
 
 TEST(Conversion, FastEqualsReferenceForEveryFormatPair) {
@@ -187,26 +188,66 @@ TEST(Conversion, FastEqualsReferenceForEveryFormatPair) {
     }
 }
 
+TEST(Conversion, FastPathsAreExactForEveryYuvTriple) {
+    // Every (U, V) pair with every Y value: 4096x4096 NV21 where each chroma
+    // sample's 2x2 block holds four consecutive Y values and the 65536 (U, V)
+    // pairs repeat 64 times with Y shifted by 4. cv::cvtColor (equal to the
+    // reference, tested above) is the oracle.
+    constexpr int kSide = 4096;
+    te::Frame src = te::makeFrame(PixelFormat::NV21, {kSide, kSide});
+    for (int y = 0; y < kSide; ++y) {
+        uchar* row = src.pixels.ptr<uchar>(y);
+        const int rep = y / 64, base = 4 * rep + 2 * (y % 2);
+        for (int x = 0; x < kSide; ++x)
+            row[x] = uchar(base + x % 2);
+    }
+    for (int by = 0; by < kSide / 2; ++by) {
+        uchar* vu = src.pixels.ptr<uchar>(kSide + by);
+        for (int bx = 0; bx < kSide / 2; ++bx) {
+            const int pair = (by % 32) * (kSide / 2) + bx;
+            vu[2 * bx] = uchar(pair >> 8);      // V
+            vu[2 * bx + 1] = uchar(pair & 255); // U
+        }
+    }
+    for (auto [to, code] : {std::pair{PixelFormat::RGBA, int(cv::COLOR_YUV2RGBA_NV21)},
+                            std::pair{PixelFormat::BGR, int(cv::COLOR_YUV2BGR_NV21)}}) {
+        cv::Mat oracle;
+        cv::cvtColor(src.pixels, oracle, code);
+        for (bool avx2 : {true, false}) {
+            const bool before = te::detail::setUseAvx2(avx2);
+            te::Frame fast;
+            te::convertFrame(src, to, fast);
+            te::detail::setUseAvx2(before);
+            EXPECT_EQ(cv::norm(fast.pixels, oracle, cv::NORM_INF), 0)
+                << te::toString(to) << (avx2 ? " avx2" : " portable");
+        }
+    }
+}
+
 TEST(Conversion, ParallelEqualsReferenceForEveryThreadCount) {
+    std::vector<std::unique_ptr<te::ParallelConverter>> converters;
     for (int threads : {1, 2, 3, 5}) {
-        te::ParallelConverter conv(threads);
-        EXPECT_EQ(conv.threads(), threads);
-        for (const cv::Size s :
-             {cv::Size(2, 2), cv::Size(34, 6), cv::Size(31, 17), cv::Size(642, 482)})
-            for (PixelFormat from : kAll) {
-                if (!fits(from, s))
+        converters.push_back(std::make_unique<te::ParallelConverter>(threads));
+        EXPECT_EQ(converters.back()->threads(), threads);
+    }
+    for (const cv::Size s : {cv::Size(2, 2), cv::Size(34, 6), cv::Size(31, 17), cv::Size(322, 242)})
+        for (PixelFormat from : kAll) {
+            if (!fits(from, s))
+                continue;
+            const te::Frame src = randomFrame(from, s, 5);
+            for (PixelFormat to : kAll) {
+                if (!fits(to, s))
                     continue;
-                const te::Frame src = randomFrame(from, s, 5);
-                for (PixelFormat to : kAll) {
-                    if (!fits(to, s))
-                        continue;
-                    te::Frame ref, par;
-                    te::convertFrameReference(src, to, ref);
-                    conv.convert(src, to, par);
-                    ASSERT_TRUE(same(ref, par)) << name(from, to, s) << " threads " << threads;
+                te::Frame ref;
+                te::convertFrameReference(src, to, ref);
+                for (auto& conv : converters) {
+                    te::Frame par;
+                    conv->convert(src, to, par);
+                    ASSERT_TRUE(same(ref, par))
+                        << name(from, to, s) << " threads " << conv->threads();
                 }
             }
-    }
+        }
 }
 
 TEST(Conversion, RegionsOfLargerImagesConvertToo) {

@@ -446,7 +446,7 @@ TEST(LiveSource, ASlowReaderGetsTheNewestFrameAndStaleOnesAreDropped) {
 }
 
 TEST(LiveSource, NoFrameWithinTheTimeoutFails) {
-    te::LiveSource live(std::make_unique<FakeGrabber>(1, 0.6), {"slow camera", "camera", 0.1});
+    te::LiveSource live(std::make_unique<FakeGrabber>(1, 0.3), {"slow camera", "camera", 0.1});
     te::Frame f;
     EXPECT_FALSE(live.read(f));
     EXPECT_EQ(live.state(), te::SourceState::Failed);
