@@ -25,9 +25,19 @@ cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& o) {
     }
     p->cornerRefinementWinSize = o.cornerRefinementWinSize;
     p->adaptiveThreshConstant = o.adaptiveThreshConstant;
-    p->adaptiveThreshWinSizeMin = o.adaptiveThreshWinSizeMin;
-    p->adaptiveThreshWinSizeMax = std::max(o.adaptiveThreshWinSizeMax, o.adaptiveThreshWinSizeMin);
-    p->adaptiveThreshWinSizeStep = std::max(1, o.adaptiveThreshWinSizeStep);
+    // Auto windows: the ArUco3 search image is scaled so that the smallest
+    // marker is tau_c px wide, so one small window finds every marker edge
+    // (measured on the synthetic sweep: no loss against three windows, about
+    // half the time); the full-resolution search keeps OpenCV's three.
+    const int autoMin = o.fast ? 7 : 3, autoMax = o.fast ? 7 : 23;
+    p->adaptiveThreshWinSizeMin =
+        o.adaptiveThreshWinSizeMin > 0 ? o.adaptiveThreshWinSizeMin : autoMin;
+    p->adaptiveThreshWinSizeMax =
+        o.adaptiveThreshWinSizeMax > 0 ? o.adaptiveThreshWinSizeMax : autoMax;
+    p->adaptiveThreshWinSizeMax =
+        std::max(p->adaptiveThreshWinSizeMax, p->adaptiveThreshWinSizeMin);
+    p->adaptiveThreshWinSizeStep =
+        o.adaptiveThreshWinSizeStep > 0 ? o.adaptiveThreshWinSizeStep : 10;
     p->minMarkerPerimeterRate = o.minMarkerPerimeterRate;
     p->errorCorrectionRate = o.errorCorrectionRate;
     p->detectInvertedMarker = o.detectInverted;
@@ -42,8 +52,11 @@ cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& o) {
 
 ArucoBackend::ArucoBackend(const ArucoOptions& options)
     : m_options(options), m_dictionary(arucoDictionary(options.dictionary)),
-      m_params(arucoParameters(options)), m_roiParams(arucoParameters(options)) {
-    m_roiParams->useAruco3Detection = true;
+      m_params(arucoParameters(options)) {
+    // The fast path always searches its regions in ArUco3 mode.
+    ArucoOptions roi = options;
+    roi.fast = true;
+    m_roiParams = arucoParameters(roi);
     // Measured on OpenCV 4.6: with useAruco3Detection every
     // cornerRefinementMethod gives the unrefined corners. So in fast mode
     // (and on the fast path, which uses it) the corners are refined here, at
@@ -67,20 +80,25 @@ ArucoBackend::ArucoBackend(const ArucoOptions& options)
 void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f offset,
                           std::vector<Detection>& out) {
     cv::Ptr<cv::aruco::DetectorParameters> params = m_params;
+    const double maxDim = std::max(gray.cols, gray.rows);
     if (m_options.fast && m_options.minMarkerLengthRatio < 0) {
-        // tau_i for this image size, so that the smallest marker found is
-        // minMarkerSize * max(w, h) pixels (see aruco3Ratio below).
-        const double maxDim = std::max(gray.cols, gray.rows);
-        m_params->minMarkerLengthRatioOriginalImg = static_cast<float>(std::clamp(
-            m_options.minMarkerSize - m_options.minSideLengthCanonical / maxDim, 0.0, 0.9));
+        // ArUco3 finds markers down to tau_c + tau_i * max(w, h) pixels
+        // (Romero-Ramirez et al. 2018, eq. 2). For the smallest wanted side
+        // L = minMarkerSize * max(w, h): tau_c = min(option, L) and
+        // tau_i = (L - tau_c) / max(w, h).
+        const double L = m_options.minMarkerSize * maxDim;
+        const double tc = std::clamp(L, 4.0, static_cast<double>(m_options.minSideLengthCanonical));
+        m_params->minSideLengthCanonicalImg = static_cast<int>(tc);
+        m_params->minMarkerLengthRatioOriginalImg =
+            static_cast<float>(std::clamp((L - tc) / maxDim, 0.0, 0.9));
     }
     if (minSidePx > 0) {
-        // ArUco3 finds markers down to tau_c + tau_i * max(w, h) pixels
-        // (Romero-Ramirez et al. 2018, eq. 2): choose tau_i for minSidePx.
-        const double maxDim = std::max(gray.cols, gray.rows);
-        const double ratio = (minSidePx - m_options.minSideLengthCanonical) / maxDim;
+        // The fast path's hint, the same way, inside the region.
+        const double tc =
+            std::clamp(minSidePx, 4.0, static_cast<double>(m_options.minSideLengthCanonical));
+        m_roiParams->minSideLengthCanonicalImg = static_cast<int>(tc);
         m_roiParams->minMarkerLengthRatioOriginalImg =
-            static_cast<float>(std::clamp(ratio, 0.0, 0.9));
+            static_cast<float>(std::clamp((minSidePx - tc) / maxDim, 0.0, 0.9));
         params = m_roiParams;
     }
     m_corners.clear();

@@ -1,10 +1,6 @@
-set(_te_tracking_input "")
-if(TARGET thirdeye::input)
-  set(_te_tracking_input thirdeye::input)
-endif()
 te_add_module(tracking
   SOURCES CameraModel.cpp Pose.cpp PoseFilter.cpp TrackerOptions.cpp
           ArucoBackend.cpp AprilTagBackend.cpp MarkerTracker.cpp
-  PUBLIC_LIBS thirdeye::core thirdeye::markers ${_te_tracking_input} thirdeye::config
+  PUBLIC_LIBS thirdeye::core thirdeye::markers thirdeye::input thirdeye::config
               opencv_aruco opencv_calib3d opencv_imgproc glm::glm
   PRIVATE_LIBS PkgConfig::apriltag)

@@ -26,53 +26,8 @@ std::string typeName(int type) {
     return std::string("CV_") + d + "C" + std::to_string(cn);
 }
 
-// Frame layout facts (as Frame.hpp documents them), kept here so that the
-// tracker checks frames without depending on the input module's sources.
 bool isPlanarYuv(PixelFormat f) {
-    return f == PixelFormat::NV21 || f == PixelFormat::NV12 || f == PixelFormat::I420;
-}
-
-int pixelType(PixelFormat f) {
-    switch (f) {
-    case PixelFormat::BGR:
-    case PixelFormat::RGB:
-        return CV_8UC3;
-    case PixelFormat::BGRA:
-    case PixelFormat::RGBA:
-        return CV_8UC4;
-    case PixelFormat::YUYV:
-        return CV_8UC2;
-    default:
-        return CV_8UC1;
-    }
-}
-
-const char* formatName(PixelFormat f) {
-    switch (f) {
-    case PixelFormat::BGR:
-        return "bgr";
-    case PixelFormat::RGB:
-        return "rgb";
-    case PixelFormat::BGRA:
-        return "bgra";
-    case PixelFormat::RGBA:
-        return "rgba";
-    case PixelFormat::GRAY:
-        return "gray";
-    case PixelFormat::NV21:
-        return "nv21";
-    case PixelFormat::NV12:
-        return "nv12";
-    case PixelFormat::I420:
-        return "i420";
-    case PixelFormat::YUYV:
-        return "yuyv";
-    }
-    return "?";
-}
-
-cv::Size pixelStorage(PixelFormat f, cv::Size size) {
-    return isPlanarYuv(f) ? cv::Size(size.width, size.height * 3 / 2) : size;
+    return isYuv(f) && f != PixelFormat::YUYV;
 }
 
 // The image size a frame describes, also for hand-made frames without `size`.
@@ -162,15 +117,15 @@ void MarkerTracker::updateCamera(cv::Size size) {
 }
 
 const cv::Mat& MarkerTracker::grayOf(const Frame& f, cv::Size size) {
-    const int want = pixelType(f.format);
+    const int want = storageType(f.format);
     if (f.pixels.type() != want)
         throw Error("tracker: frame " + std::to_string(f.index) + " of '" + f.origin +
-                    "' says format " + formatName(f.format) + " but its pixels are " +
+                    "' says format " + toString(f.format) + " but its pixels are " +
                     typeName(f.pixels.type()) + " (expected " + typeName(want) + ")");
-    const cv::Size storage = pixelStorage(f.format, size);
+    const cv::Size storage = storageSize(f.format, size);
     if (f.pixels.cols != storage.width || f.pixels.rows != storage.height)
         throw Error("tracker: frame " + std::to_string(f.index) + " of '" + f.origin + "' (" +
-                    formatName(f.format) + ", " + std::to_string(size.width) + "x" +
+                    toString(f.format) + ", " + std::to_string(size.width) + "x" +
                     std::to_string(size.height) + ") has pixels of " +
                     std::to_string(f.pixels.cols) + "x" + std::to_string(f.pixels.rows) +
                     ", expected " + std::to_string(storage.width) + "x" +
@@ -250,14 +205,10 @@ const TrackingResult& MarkerTracker::track(const Frame& frame) {
     m_result.fullSearch = full;
 
     const auto t0 = std::chrono::steady_clock::now();
-    detect(gray, full);
+    m_result.fullSearch = detect(gray, full);
     m_result.detectMs = msSince(t0);
 
     const auto t1 = std::chrono::steady_clock::now();
-    int expected = 0;
-    if (!full)
-        for (const Track& t : m_tracks)
-            expected += t.lastSeen == m_frameCount - 1 ? 1 : 0;
     for (const Detection& d : m_detections) {
         if (!reported(d.id)) {
             // Not reported, but followed, so the fast path still searches
@@ -277,24 +228,14 @@ const TrackingResult& MarkerTracker::track(const Frame& frame) {
     for (MarkerInfo& m : m_result.markers)
         finishMarker(m, frame.mediaTime);
     m_result.poseMs = msSince(t1);
-
-    // A marker lost on the fast path may have moved out of its region:
-    // search the whole next frame.
-    if (!full) {
-        int found = 0;
-        for (const Track& t : m_tracks)
-            found += t.lastSeen == m_frameCount ? 1 : 0;
-        if (found < expected)
-            m_forceFull = true;
-    }
     return m_result;
 }
 
-void MarkerTracker::detect(const cv::Mat& gray, bool full) {
+bool MarkerTracker::detect(const cv::Mat& gray, bool full) {
     m_detections.clear();
     if (full) {
         m_detector->detect(gray, 0.0, {0, 0}, m_detections);
-        return;
+        return true;
     }
     const cv::Rect image(0, 0, gray.cols, gray.rows);
     m_rois.clear();
@@ -331,6 +272,23 @@ void MarkerTracker::detect(const cv::Mat& gray, bool full) {
     }
     for (const Roi& r : m_rois)
         m_detector->detect(gray(r.rect), r.minSide, cv::Point2f(r.rect.tl()), m_detections);
+    // A marker of the previous frame not found near where it was (it moved
+    // fast, grew, or was covered): search the whole frame now rather than
+    // lose it for a frame.
+    for (const Track& t : m_tracks) {
+        if (t.lastSeen != m_frameCount - 1)
+            continue;
+        bool found = false;
+        for (const Detection& d : m_detections)
+            found = found || d.id == t.id;
+        if (!found) {
+            m_detections.clear();
+            m_detector->detect(gray, 0.0, {0, 0}, m_detections);
+            m_sinceFull = 0;
+            return true;
+        }
+    }
+    return false;
 }
 
 int MarkerTracker::solvePlanar(int flags, std::array<PoseSolution, 2>& out) {

@@ -43,7 +43,8 @@ private:
 
     const cv::Mat& grayOf(const Frame& frame, cv::Size size);
     void updateCamera(cv::Size size);
-    void detect(const cv::Mat& gray, bool fullSearch);
+    // Fills m_detections; returns whether the whole frame was searched.
+    bool detect(const cv::Mat& gray, bool fullSearch);
     // Corners, centre, both IPPE solutions, ambiguity; false when no pose.
     bool solveMarker(const Detection& d, MarkerInfo& out);
     // Chooses the solution (board or previous pose as reference), filters,

@@ -71,7 +71,8 @@ void declareTrackerParameters(Schema& s) {
     s.add("tracker.aruco.fast", d.aruco.fast,
           "ArUco3 mode: search candidates in a downscaled image, refine at full resolution");
     s.add("tracker.aruco.minsidelengthcanonical", d.aruco.minSideLengthCanonical,
-          "ArUco3: side of the smallest marker in the downscaled search image (tau_c)")
+          "ArUco3: side of the smallest marker in the downscaled search image (tau_c), at most "
+          "the smallest wanted marker's side")
         .range(8, 256)
         .unit("px");
     s.add("tracker.aruco.minmarkersize", d.aruco.minMarkerSize,
@@ -87,16 +88,16 @@ void declareTrackerParameters(Schema& s) {
         .range(0, 255)
         .unit("grey levels");
     s.add("tracker.aruco.adaptivethreshwinsizemin", d.aruco.adaptiveThreshWinSizeMin,
-          "Smallest adaptive threshold window")
-        .range(3, 255)
+          "Smallest adaptive threshold window; 0 = auto (fast: one 7 px window; else 3)")
+        .range(0, 255)
         .unit("px");
     s.add("tracker.aruco.adaptivethreshwinsizemax", d.aruco.adaptiveThreshWinSizeMax,
-          "Largest adaptive threshold window")
-        .range(3, 255)
+          "Largest adaptive threshold window; 0 = auto (fast: 7; else 23)")
+        .range(0, 255)
         .unit("px");
     s.add("tracker.aruco.adaptivethreshwinsizestep", d.aruco.adaptiveThreshWinSizeStep,
-          "Step between threshold windows (one binarisation per window)")
-        .range(1, 255)
+          "Step between threshold windows (one binarisation per window); 0 = auto (10)")
+        .range(0, 255)
         .unit("px");
     s.add("tracker.aruco.minmarkerperimeterrate", d.aruco.minMarkerPerimeterRate,
           "Smallest marker perimeter / larger image side")
@@ -242,7 +243,8 @@ TrackerOptions trackerOptions(const ParameterList& pl) {
     a.adaptiveThreshWinSizeMin = pl.get<int>("tracker.aruco.adaptivethreshwinsizemin");
     a.adaptiveThreshWinSizeMax = pl.get<int>("tracker.aruco.adaptivethreshwinsizemax");
     a.adaptiveThreshWinSizeStep = pl.get<int>("tracker.aruco.adaptivethreshwinsizestep");
-    if (a.adaptiveThreshWinSizeMax < a.adaptiveThreshWinSizeMin)
+    if (a.adaptiveThreshWinSizeMin > 0 && a.adaptiveThreshWinSizeMax > 0 &&
+        a.adaptiveThreshWinSizeMax < a.adaptiveThreshWinSizeMin)
         throw Error("tracker.aruco.adaptivethreshwinsizemax (" +
                     std::to_string(a.adaptiveThreshWinSizeMax) +
                     ") must be >= tracker.aruco.adaptivethreshwinsizemin (" +

@@ -37,20 +37,27 @@ struct ArucoOptions {
     CornerRefinement cornerRefinement = CornerRefinement::Subpix; // [cornerRefinementMethod]
     int cornerRefinementWinSize = 5; // px, half window of the sub-pixel search
     /// ArUco3 mode [useAruco3Detection]: candidates are searched in an image
-    /// downscaled so that the smallest wanted marker is `minSideLengthCanonical`
-    /// pixels wide there; corners are then refined at full resolution.
+    /// downscaled so that the smallest wanted marker (minMarkerSize) is
+    /// `minSideLengthCanonical` pixels wide there, with one threshold window;
+    /// corners are then refined at full resolution.
     bool fast = true;
-    int minSideLengthCanonical = 16; // px [minSideLengthCanonicalImg], tau_c
+    /// px [minSideLengthCanonicalImg], tau_c; capped at the smallest wanted
+    /// marker's side, so small images are not downscaled at all.
+    int minSideLengthCanonical = 24;
     /// Smallest marker side to find in fast mode, as a fraction of the larger
     /// image side (0.025: 48 px at 1920x1080, 16 px at 640x480). Sets
     /// minMarkerLengthRatioOriginalImg = max(0, minMarkerSize - tau_c / max(w, h)).
     double minMarkerSize = 0.025;
-    /// [minMarkerLengthRatioOriginalImg] as is, overriding minMarkerSize; < 0: derived.
+    /// [minMarkerLengthRatioOriginalImg] as is (with tau_c uncapped),
+    /// overriding minMarkerSize; < 0: derived.
     double minMarkerLengthRatio = -1;
-    double adaptiveThreshConstant = 7;    // grey levels [adaptiveThreshConstant]
-    int adaptiveThreshWinSizeMin = 3;     // px
-    int adaptiveThreshWinSizeMax = 23;    // px
-    int adaptiveThreshWinSizeStep = 10;   // px
+    double adaptiveThreshConstant = 7; // grey levels [adaptiveThreshConstant]
+    /// Threshold windows, px [adaptiveThreshWinSizeMin/Max/Step]; 0 = auto:
+    /// one 7 px window in fast mode (the image is scaled for it), OpenCV's
+    /// 3..23 step 10 otherwise.
+    int adaptiveThreshWinSizeMin = 0;
+    int adaptiveThreshWinSizeMax = 0;
+    int adaptiveThreshWinSizeStep = 0;
     double minMarkerPerimeterRate = 0.03; // of the larger image side
     double errorCorrectionRate = 0.6;     // of the dictionary's correction capability
     bool detectInverted = false;          // also white-on-black markers
@@ -72,17 +79,20 @@ struct PoseOptions {
     /// The two IPPE solutions count as ambiguous when
     /// error(best) / error(second) >= this ratio (0..1); then the one closer
     /// to the previous frame's pose of the same id is chosen.
-    double ambiguityRatio = 0.6;
+    double ambiguityRatio = 0.4;
 };
 
-/// Video fast path: search only near the markers of the previous frame.
+/// Video fast path: search only near the markers of the previous frame (in
+/// ArUco3 mode, scaled from their sizes); search the whole frame every
+/// fullSearchInterval frames (new markers), and at once when a marker of
+/// the previous frame is not found near where it was.
 struct VideoOptions {
     bool enabled = false;
     int fullSearchInterval = 10; // frames: search the whole frame at least this often
-    double roiMargin = 0.6;      // ROI = marker's bounding box grown by this fraction of its side
+    double roiMargin = 0.4;      // ROI = marker's bounding box grown by this fraction of its side
     /// The ArUco3 minimum marker length inside an ROI is this fraction of
     /// the smallest marker side seen there in the previous frame.
-    double minSizeFraction = 0.5;
+    double minSizeFraction = 0.7;
 };
 
 struct TrackerOptions {

@@ -199,3 +199,50 @@ TEST(AccuracyTest, VideoFastPathFindsWhatTheFullSearchFinds) {
 
 } // namespace
 } // namespace te
+
+namespace te {
+namespace {
+
+// A marker seen head-on: its two IPPE poses fit equally well and the best
+// fit alternates between them with the noise. The tracker keeps the one
+// nearest the previous frame's pose.
+TEST(AccuracyTest, HeadOnMarkerDoesNotFlip) {
+    SyntheticOptions so;
+    so.size = {640, 360};
+    so.pixelFormat = PixelFormat::GRAY;
+    so.ids = {4};
+    so.trajectory.mode = SyntheticTrajectory::Mode::Static;
+    so.trajectory.distance = 0.5;
+    so.trajectory.elevation = 90;
+    so.degrade.noise = 4;
+    SyntheticScene scene(so);
+    const CameraModel cam(scene.camera(), "synthetic");
+    auto tracker = makeTracker(test::optionsWith({"tracker.patternwidth=0.05"}), cam);
+    auto bestFit = makeTracker(
+        test::optionsWith({"tracker.patternwidth=0.05", "tracker.pose.ambiguityratio=1"}), cam);
+    int flips = 0, bestFitFlips = 0, ambiguous = 0;
+    cv::Vec3d previous, previousBest;
+    Frame f;
+    for (int i = 0; i < 50; ++i) {
+        scene.render(i, f);
+        const auto& a = tracker->findMarkers(f);
+        const auto& b = bestFit->findMarkers(f);
+        ASSERT_EQ(a.size(), 1u);
+        ASSERT_EQ(b.size(), 1u);
+        ambiguous += a[0].ambiguous ? 1 : 0;
+        if (i > 0) {
+            flips += rotationAngleDeg(a[0].rvec, previous) > 3.0 ? 1 : 0;
+            bestFitFlips += rotationAngleDeg(b[0].rvec, previousBest) > 3.0 ? 1 : 0;
+        }
+        previous = a[0].rvec;
+        previousBest = b[0].rvec;
+    }
+    std::cout << "head-on: ambiguous " << ambiguous << "/50, jumps > 3 deg: tracker " << flips
+              << ", best fit " << bestFitFlips << "\n";
+    EXPECT_GT(ambiguous, 25);
+    EXPECT_GE(bestFitFlips, 5); // the problem is real here
+    EXPECT_LE(flips, 2);
+}
+
+} // namespace
+} // namespace te

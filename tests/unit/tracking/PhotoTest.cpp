@@ -36,11 +36,6 @@ const std::vector<std::string> kCharuco = {
     "tracker.board.type=charuco",    "tracker.board.columns=5",       "tracker.board.rows=7",
     "tracker.board.squaresize=0.04", "tracker.board.markersize=0.02", "tracker.patternwidth=0.02"};
 
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-    a.insert(a.end(), b.begin(), b.end());
-    return a;
-}
-
 TEST(PhotoTest, SingleMarkersGiveExactlyTheSixIds) {
     TE_REQUIRE_SHARED(path, "photos/singlemarkersoriginal.jpg");
     for (const char* fast : {"true", "false"}) {
@@ -103,15 +98,16 @@ TEST(PhotoTest, OccludedCharucoBoardStillGivesAPose) {
 }
 
 TEST(PhotoTest, CharucoMarkersAsAGridBoardAreRejectedHonestly) {
-    // The README's warning: the ChArUco photo is not a grid board. A grid
-    // definition finds markers but its layout is wrong: the fit is poor or
-    // the ids do not all belong to it; it must not crash.
+    // The README's warning: the ChArUco photo is not a grid board. With a
+    // grid definition the ids match but the layout does not: the fit is
+    // found and visibly wrong (tens of pixels), which the reprojection error
+    // reports — no crash, no silent good-looking pose.
     TE_REQUIRE_SHARED(path, "photos/choriginal.jpg");
     auto t = makeTracker(test::optionsWith({"tracker.board.type=grid"}), tutorialCamera());
     const auto& r = t->track(load(path));
     EXPECT_EQ(r.markers.size(), 17u);
-    if (r.board.found)
-        EXPECT_GT(r.board.reprojectionError, 5.0);
+    ASSERT_TRUE(r.board.found);
+    EXPECT_GT(r.board.reprojectionError, 10.0);
 }
 
 TEST(PhotoTest, OldGridBoardDecodesNoIds) {

@@ -1,0 +1,4 @@
+#include "BenchCommon.hpp"
+int main() {
+    return 0;
+}

@@ -1,0 +1,108 @@
+// Shared pieces of the tracking benchmarks: tracker settings by name (each a
+// list of --set style overrides on the schema defaults), synthetic sequences,
+// and matching detections against the ground truth.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <thirdeye/config/ParameterList.hpp>
+#include <thirdeye/config/Schema.hpp>
+#include <thirdeye/core/Stats.hpp>
+#include <thirdeye/input/SyntheticScene.hpp>
+#include <thirdeye/markers/Dictionary.hpp>
+#include <thirdeye/tracking/Pose.hpp>
+#include <thirdeye/tracking/Tracker.hpp>
+#include <vector>
+
+namespace te::bench {
+
+struct Setting {
+    std::string name;
+    std::vector<std::string> overrides;      // "tracker.key=value"
+    std::string dictionary = "DICT_6X6_250"; // what the scene must draw for it
+};
+
+inline TrackerOptions optionsFor(const Setting& s, double markerSize) {
+    Schema schema;
+    declareTrackerParameters(schema);
+    ParameterList pl;
+    for (const auto& o : s.overrides)
+        pl.applyOverride(o);
+    pl.applyOverride("tracker.patternwidth=" + std::to_string(markerSize));
+    schema.validate(pl);
+    schema.applyDefaults(pl);
+    return trackerOptions(pl);
+}
+
+/// One marker per frame from a random view: 60-400 px wide, 10-60 degrees
+/// from the normal (the accuracy tests' range), noise and a light gradient.
+inline SyntheticOptions sweepScene(cv::Size size, const std::string& dictionary,
+                                   std::uint64_t seed = 5) {
+    SyntheticOptions o;
+    o.size = size;
+    o.pixelFormat = PixelFormat::GRAY;
+    o.dictionary = dictionary;
+    o.ids = {1, 7, 23, 42, 99, 150};
+    o.seed = seed;
+    o.trajectory.mode = SyntheticTrajectory::Mode::Sweep;
+    o.trajectory.angleMin = 10;
+    o.trajectory.angleMax = 60;
+    o.trajectory.widthMin = 60;
+    o.trajectory.widthMax = 400;
+    return o;
+}
+
+/// A camera orbiting a table with four markers: a video.
+inline SyntheticOptions orbitScene(cv::Size size, const std::string& dictionary) {
+    SyntheticOptions o;
+    o.size = size;
+    o.pixelFormat = PixelFormat::GRAY;
+    o.dictionary = dictionary;
+    o.ids = {3, 8, 21, 40};
+    o.trajectory.mode = SyntheticTrajectory::Mode::Orbit;
+    o.trajectory.period = 120;
+    return o;
+}
+
+struct Match {
+    int expected = 0, found = 0, falsePositives = 0;
+};
+
+/// Counts the fully visible truth markers found (by id) and the ids reported
+/// that the frame does not contain.
+inline Match match(const Frame& f, const std::vector<int>& ids) {
+    Match m;
+    for (const auto& t : f.truth->markers) {
+        if (!t.fullyVisible)
+            continue;
+        ++m.expected;
+        for (int id : ids)
+            if (id == t.id) {
+                ++m.found;
+                break;
+            }
+    }
+    for (int id : ids) {
+        bool known = false;
+        for (const auto& t : f.truth->markers)
+            known = known || t.id == id;
+        m.falsePositives += known ? 0 : 1;
+    }
+    return m;
+}
+
+inline bool hasFlag(int argc, char** argv, const char* flag) {
+    for (int i = 1; i < argc; ++i)
+        if (std::string(argv[i]) == flag)
+            return true;
+    return false;
+}
+
+inline int intOption(int argc, char** argv, const char* flag, int fallback) {
+    for (int i = 1; i + 1 < argc; ++i)
+        if (std::string(argv[i]) == flag)
+            return std::stoi(argv[i + 1]);
+    return fallback;
+}
+
+} // namespace te::bench
