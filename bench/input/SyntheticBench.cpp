@@ -1,7 +1,11 @@
 // Rendering cost of the synthetic scene at 1920x1080: ms per frame (median)
 // per stage, with the default degradations, with none, and with all of them.
-// `--quick` for a short run (the CTest check).
+// `--quick` for a short run (the CTest check); `--save FILE` also writes the
+// README picture (frame 40 of a four-marker orbit, 1920x1080 rendered,
+// shown at 960x540): how docs/images/synthetic-frame.png was made.
 #include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <thirdeye/core/Stats.hpp>
 #include <thirdeye/input/SyntheticScene.hpp>
@@ -9,13 +13,32 @@
 
 int main(int argc, char** argv) {
     bool quick = false;
+    std::string save;
     for (int i = 1; i < argc; ++i) {
-        if (std::string(argv[i]) == "--quick")
+        const std::string a = argv[i];
+        if (a == "--quick") {
             quick = true;
-        else {
-            std::fprintf(stderr, "usage: %s [--quick]\n", argv[0]);
+        } else if (a == "--save" && i + 1 < argc) {
+            save = argv[++i];
+        } else {
+            std::fprintf(stderr, "usage: %s [--quick] [--save FILE]\n", argv[0]);
             return 2;
         }
+    }
+    if (!save.empty()) {
+        te::SyntheticOptions o;
+        o.ids = {0, 1, 2, 3};
+        o.degrade.jpegQuality = 80;
+        te::SyntheticScene scene(o);
+        te::Frame f;
+        scene.render(40, f);
+        cv::Mat small;
+        cv::resize(f.pixels, small, {960, 540}, 0, 0, cv::INTER_AREA);
+        if (!cv::imwrite(save, small, {cv::IMWRITE_PNG_COMPRESSION, 9})) {
+            std::fprintf(stderr, "cannot write %s\n", save.c_str());
+            return 1;
+        }
+        std::printf("wrote %s\n", save.c_str());
     }
     const int frames = quick ? 3 : 60;
     struct Case {

@@ -381,7 +381,7 @@ struct SyntheticScene::Impl {
         }
         // Wood: planks along x; rings warped by smooth noise; fibres as
         // streaks stretched along the grain; dark seams between planks.
-        cv::Mat warp(std::max(2, th / 60), std::max(2, tw / 120), CV_32F);
+        cv::Mat warp(std::max(2, th / 40), std::max(2, tw / 500), CV_32F); // grain runs along x
         rng.fill(warp, cv::RNG::UNIFORM, -1.0, 1.0);
         cv::resize(warp, warp, {tw, th}, 0, 0, cv::INTER_CUBIC);
         cv::Mat fibre(std::max(2, th / 3), std::max(2, tw / 80), CV_32F);
