@@ -1,3 +1,7 @@
+# The application layer: configuration aggregation (Parameters.cpp), the App
+# run loop, 2D overlay, output sinks, runApp().
 te_add_module(app
-  SOURCES Parameters.cpp
-  PUBLIC_LIBS thirdeye::config)
+  SOURCES Parameters.cpp AppOptions.cpp App.cpp Overlay.cpp Sink.cpp RunApp.cpp
+  PUBLIC_LIBS thirdeye::config thirdeye::core thirdeye::input thirdeye::tracking
+              thirdeye::platform thirdeye::render opencv_core glm::glm
+  PRIVATE_LIBS CLI11::CLI11 opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d)

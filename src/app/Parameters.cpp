@@ -1,4 +1,7 @@
+#include <thirdeye/app/AppOptions.hpp>
 #include <thirdeye/app/Parameters.hpp>
+#include <thirdeye/render/RenderOptions.hpp>
+#include <thirdeye/tracking/TrackerOptions.hpp>
 
 // One line per component: each module declares its own group.
 // (Add the include and the call when a module gains parameters.)
@@ -8,6 +11,9 @@ namespace te {
 Schema frameworkSchema() {
     Schema s;
     s.add("windowtitle", "ThirdEye", "Title of the window (thesis Program 3)");
+    declareAppParameters(s);
+    declareRenderParameters(s);
+    declareTrackerParameters(s);
     return s;
 }
 

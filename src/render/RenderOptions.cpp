@@ -12,12 +12,6 @@ void declareRenderParameters(Schema& s) {
         .unit("px");
     s.add("render.samples", 0, "Multisample anti-aliasing samples of the render target (0 = off)")
         .range(0, 16);
-    s.add("render.near", 0.01, "Near clipping plane of the virtual camera")
-        .range(1e-6, 1e6)
-        .unit("m");
-    s.add("render.far", 100.0, "Far clipping plane of the virtual camera")
-        .range(1e-5, 1e9)
-        .unit("m");
     s.addList("render.clearcolor", ValueType::Float, {0.0, 0.0, 0.0},
               "Colour around the image (fit mode) and where nothing is drawn: r, g, b in 0..1")
         .range(0.0, 1.0);
@@ -46,8 +40,6 @@ RenderOptions renderOptions(const ParameterList& pl) {
     o.width = pl.get<int>("render.width");
     o.height = pl.get<int>("render.height");
     o.samples = pl.get<int>("render.samples");
-    o.nearPlane = pl.get<float>("render.near");
-    o.farPlane = pl.get<float>("render.far");
     const auto c = pl.get<std::vector<float>>("render.clearcolor");
     for (std::size_t i = 0; i < 3 && i < c.size(); ++i)
         o.clearColor[static_cast<int>(i)] = c[i];

@@ -1,6 +1,7 @@
 // RenderOptions: the `render` group of the configuration — render target
-// size and multisampling, near/far planes, clear colour, shader directory for
-// live editing, and how the camera frame is drawn (te::Background).
+// size and multisampling, clear colour, shader directory for live editing,
+// and how the camera frame is drawn (te::Background). The projection's
+// near/far planes belong to the camera: tracker.near and tracker.far.
 //
 //   te::Schema s; te::declareRenderParameters(s);
 //   te::RenderOptions o = te::renderOptions(pl);   // pl validated against s
@@ -17,8 +18,6 @@ namespace te {
 struct RenderOptions {
     int width = 0, height = 0; // render target in pixels; 0 = the input frame's size
     int samples = 0;           // MSAA samples of the render target (0 = off)
-    float nearPlane = 0.01f;   // metres
-    float farPlane = 100.0f;   // metres
     glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};
     bool undistort = false;                  // undistort the camera image with the camera model
     BackgroundOptions background{};          // background.shaders.directory = render.shaderdir

@@ -1,0 +1,28 @@
+// The demos `thirdeye run` can start, found by name (the `demo` key).
+//
+// Each demo lives in apps/demos/<name>/<name>.cpp and defines
+//   te::demos::DemoInfo te::demos::<name>Demo();
+// The list below is generated from the folders present (see CMakeLists.txt),
+// so adding a demo touches no shared file.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <thirdeye/app/App.hpp>
+#include <vector>
+
+namespace te::demos {
+
+struct DemoInfo {
+    std::string name;
+    std::string description;
+    std::unique_ptr<App> (*create)() = nullptr;
+};
+
+/// Every demo built into this program, sorted by name.
+std::vector<DemoInfo> all();
+/// The demo called `name`; throws te::Error listing the known names.
+DemoInfo find(std::string_view name);
+
+} // namespace te::demos

@@ -1,0 +1,139 @@
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+#include <thirdeye/app/Sink.hpp>
+#include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/Log.hpp>
+
+namespace te {
+
+std::filesystem::path partialName(const std::filesystem::path& file) {
+    auto p = file;
+    p.replace_filename(file.stem().string() + ".partial" + file.extension().string());
+    return p;
+}
+
+void prepareOutputFile(const std::filesystem::path& file, const std::string& key) {
+    if (file.empty())
+        throw Error(key + ": the file name is empty");
+    const auto dir = file.parent_path();
+    std::error_code ec;
+    if (!dir.empty() && !std::filesystem::is_directory(dir, ec)) {
+        std::filesystem::create_directories(dir, ec);
+        if (ec)
+            throw Error(key + ": cannot write '" + file.string() + "': cannot create directory '" +
+                        dir.string() + "': " + ec.message());
+    }
+    if (std::filesystem::is_directory(file, ec))
+        throw Error(key + ": cannot write '" + file.string() + "': it is a directory");
+    // Try the temporary name now, so a bad path fails before any work.
+    const auto probe = partialName(file);
+    {
+        std::ofstream out(probe, std::ios::binary | std::ios::trunc);
+        if (!out)
+            throw Error(key + ": cannot write '" + file.string() + "': " + std::strerror(errno));
+    }
+    std::filesystem::remove(probe, ec);
+}
+
+void writeImageFile(const std::filesystem::path& file, const cv::Mat& image,
+                    const std::string& key) {
+    prepareOutputFile(file, key);
+    const auto partial = partialName(file);
+    bool ok = false;
+    try {
+        ok = cv::imwrite(partial.string(), image);
+    } catch (const cv::Exception& e) {
+        std::error_code ec;
+        std::filesystem::remove(partial, ec);
+        throw Error(key + ": cannot write '" + file.string() + "': " + e.err);
+    }
+    std::error_code ec;
+    if (!ok) {
+        std::filesystem::remove(partial, ec);
+        throw Error(key + ": cannot write '" + file.string() +
+                    "' (OpenCV has no encoder for its extension?)");
+    }
+    std::filesystem::rename(partial, file, ec);
+    if (ec)
+        throw Error(key + ": cannot rename '" + partial.string() + "' to '" + file.string() +
+                    "': " + ec.message());
+}
+
+VideoSink::VideoSink(std::filesystem::path file, double fps, std::string codec)
+    : m_file(std::move(file)), m_partial(partialName(m_file)), m_fps(fps > 0 ? fps : 30),
+      m_codec(std::move(codec)) {
+    prepareOutputFile(m_file, "output.video");
+    if (m_codec.size() != 4)
+        throw Error("output.codec: '" + m_codec + "' is not a FOURCC");
+}
+
+VideoSink::~VideoSink() {
+    if (m_closed)
+        return;
+    // Not closed: an error or an interruption. Leave nothing behind that
+    // could pass for a finished video.
+    if (m_writer)
+        m_writer->release();
+    std::error_code ec;
+    std::filesystem::remove(m_partial, ec);
+}
+
+void VideoSink::write(const cv::Mat& bgr) {
+    if (!m_writer) {
+        m_size = bgr.size();
+        m_writer = std::make_unique<cv::VideoWriter>();
+        const int fourcc = cv::VideoWriter::fourcc(m_codec[0], m_codec[1], m_codec[2], m_codec[3]);
+        bool ok = false;
+        try {
+            ok = m_writer->open(m_partial.string(), fourcc, m_fps, m_size, true);
+        } catch (const cv::Exception& e) {
+            throw Error("output.video: cannot open '" + m_file.string() + "': " + e.err);
+        }
+        if (!ok)
+            throw Error("output.video: OpenCV cannot write '" + m_file.string() + "' with codec '" +
+                        m_codec + "' (" + std::to_string(m_size.width) + "x" +
+                        std::to_string(m_size.height) +
+                        "); try output.codec = mp4v for .mp4 or MJPG for .avi");
+    }
+    m_writer->write(bgr);
+    ++m_frames;
+}
+
+void VideoSink::close() {
+    if (m_closed)
+        return;
+    if (!m_writer) { // no frame at all: no file
+        m_closed = true;
+        return;
+    }
+    m_writer->release();
+    std::error_code ec;
+    std::filesystem::rename(m_partial, m_file, ec);
+    if (ec)
+        throw Error("output.video: cannot rename '" + m_partial.string() + "' to '" +
+                    m_file.string() + "': " + ec.message());
+    m_closed = true;
+}
+
+std::string VideoSink::describe() const {
+    return "video " + m_file.string();
+}
+
+ImageSequenceSink::ImageSequenceSink(std::string pattern, int first)
+    : m_pattern(std::move(pattern)), m_next(first) {
+    char name[4096];
+    std::snprintf(name, sizeof name, m_pattern.c_str(), m_next);
+    prepareOutputFile(name, "output.images");
+}
+
+void ImageSequenceSink::write(const cv::Mat& bgr) {
+    char name[4096];
+    std::snprintf(name, sizeof name, m_pattern.c_str(), m_next++);
+    writeImageFile(name, bgr, "output.images");
+}
+
+} // namespace te
