@@ -52,8 +52,11 @@ int main(int argc, char** argv) {
                 slowRuns);
     std::printf("fast path on this CPU: %s; parallel: %d threads; OpenCV threads: %d\n",
                 te::conversionBackend(), hw, cvThreads);
-    std::printf("%-6s %9s %9s %9s %9s %9s %9s %9s %9s\n", "to", "memcpy", "reference", "fast",
-                "portable", "parallel", "cv 1thr", "cv", "fast/mcp");
+    std::printf("fast = the best kernel this CPU has; avx2 / portable = forced (n/a: not on this "
+                "CPU); parallel = fast on %d threads\n",
+                hw);
+    std::printf("%-5s %8s %9s %8s %8s %9s %9s %8s %8s\n", "to", "memcpy", "reference", "fast",
+                "avx2", "portable", "parallel", "cv 1thr", "cv");
 
     struct Target {
         const char* name;
@@ -71,20 +74,39 @@ int main(int argc, char** argv) {
         const double ref =
             medianMs(slowRuns, [&] { te::convertFrameReference(src, t.format, dst); });
         const double fast = medianMs(runs, [&] { te::convertFrame(src, t.format, dst); });
-        const bool was = te::detail::setUseAvx2(false);
-        const double portable = medianMs(runs, [&] { te::convertFrame(src, t.format, dst); });
-        te::detail::setUseAvx2(was);
+        using K = te::detail::ConversionKernel;
+        auto with = [&](K k) {
+            if (!te::detail::conversionKernelAvailable(k))
+                return -1.0;
+            const K was = te::detail::setConversionKernel(k);
+            const double ms = medianMs(runs, [&] { te::convertFrame(src, t.format, dst); });
+            te::detail::setConversionKernel(was);
+            return ms;
+        };
+        const double avx2 = with(K::Avx2);
+        const double portable = with(K::Portable);
         const double par = medianMs(runs, [&] { parallel.convert(src, t.format, dst); });
         cv::Mat out;
         cv::setNumThreads(1);
         const double cv1 = medianMs(runs, [&] { cv::cvtColor(src.pixels, out, t.code); });
         cv::setNumThreads(cvThreads);
         const double cvn = medianMs(runs, [&] { cv::cvtColor(src.pixels, out, t.code); });
-        std::printf("%-6s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.2f\n", t.name, mcp, ref,
-                    fast, portable, par, cv1, cvn, fast / mcp);
-        std::printf("%-6s  ratios to memcpy: reference %.1fx, fast %.2fx, portable %.2fx, "
-                    "parallel %.2fx, cvtColor 1 thread %.2fx, cvtColor %.2fx\n",
-                    "", ref / mcp, fast / mcp, portable / mcp, par / mcp, cv1 / mcp, cvn / mcp);
+        auto ms = [](double v) {
+            char b[32];
+            std::snprintf(b, sizeof b, v < 0 ? "n/a" : "%.3f", v);
+            return std::string(b);
+        };
+        auto ratio = [&](double v) {
+            char b[32];
+            std::snprintf(b, sizeof b, v < 0 ? "n/a" : "%.2fx", v / mcp);
+            return std::string(b);
+        };
+        std::printf("%-5s %8.3f %9.2f %8.3f %8s %9.3f %9.3f %8.3f %8.3f  ms\n", t.name, mcp, ref,
+                    fast, ms(avx2).c_str(), portable, par, cv1, cvn);
+        std::printf("%-5s %8s %9s %8s %8s %9s %9s %8s %8s  / memcpy\n", "", "1x",
+                    ratio(ref).c_str(), ratio(fast).c_str(), ratio(avx2).c_str(),
+                    ratio(portable).c_str(), ratio(par).c_str(), ratio(cv1).c_str(),
+                    ratio(cvn).c_str());
     }
     return 0;
 }

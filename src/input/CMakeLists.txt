@@ -4,6 +4,7 @@ te_add_module(input
     ConvertReference.cpp
     ConvertFast.cpp
     ConvertAvx2.cpp
+    ConvertAvx512.cpp
     ThreadPool.cpp
     FrameMailbox.cpp
     ParallelConverter.cpp
@@ -23,5 +24,5 @@ te_add_module(input
 
 # The per-pixel loops (conversion kernels, scene maps) are written for the
 # auto-vectoriser; -O3 lets it work even in RelWithDebInfo builds.
-set_source_files_properties(ConvertFast.cpp ConvertAvx2.cpp SyntheticScene.cpp
+set_source_files_properties(ConvertFast.cpp ConvertAvx2.cpp ConvertAvx512.cpp SyntheticScene.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")

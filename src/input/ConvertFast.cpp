@@ -15,7 +15,16 @@ namespace te {
 namespace detail {
 namespace {
 
-std::atomic<bool> g_useAvx2{true};
+std::atomic<ConversionKernel> g_kernel{ConversionKernel::Auto};
+
+ConversionKernel effectiveKernel() {
+    const ConversionKernel k = g_kernel.load(std::memory_order_relaxed);
+    if ((k == ConversionKernel::Auto || k == ConversionKernel::Avx512) && avx512Available())
+        return ConversionKernel::Avx512;
+    if ((k == ConversionKernel::Auto || k == ConversionKernel::Avx2) && avx2Available())
+        return ConversionKernel::Avx2;
+    return ConversionKernel::Portable;
+}
 
 /// Portable 4:2:0 kernels, written for the auto-vectoriser: the chroma
 /// terms of a chunk of pixels first (one per pixel), then plain per-pixel
@@ -80,15 +89,18 @@ void yuv420Rows(const Frame& src, Frame& dst, int y0, int y1) {
     }
     const PackedLayout l = packedLayout(dst.format);
     const PackedTarget t{l.channels, l.b == 0};
-    const bool avx2 = g_useAvx2.load(std::memory_order_relaxed) && avx2Available();
+    const ConversionKernel kernel = effectiveKernel();
     for (int y = y0; y < y1; y += 2) {
         const std::uint8_t* r0 = p.y + y * p.yStride;
         const std::uint8_t* r1 = r0 + p.yStride;
         const std::size_t c = (y / 2) * p.cStride;
         std::uint8_t* d0 = dst.pixels.ptr<std::uint8_t>(y);
         std::uint8_t* d1 = dst.pixels.ptr<std::uint8_t>(y + 1);
-        const int done =
-            avx2 ? yuv420RowPairAvx2(r0, r1, p.u + c, p.v + c, p.cStep, d0, d1, w, t) : 0;
+        int done = 0;
+        if (kernel == ConversionKernel::Avx512)
+            done = yuv420RowPairAvx512(r0, r1, p.u + c, p.v + c, p.cStep, d0, d1, w, t);
+        else if (kernel == ConversionKernel::Avx2)
+            done = yuv420RowPairAvx2(r0, r1, p.u + c, p.v + c, p.cStep, d0, d1, w, t);
         if (done == w)
             continue;
         if (t.channels == 4)
@@ -214,8 +226,19 @@ PackedRowFn packedRowFor(PixelFormat s, PixelFormat d) {
 
 } // namespace
 
-bool setUseAvx2(bool enabled) {
-    return g_useAvx2.exchange(enabled);
+ConversionKernel setConversionKernel(ConversionKernel kernel) {
+    return g_kernel.exchange(kernel);
+}
+
+bool conversionKernelAvailable(ConversionKernel kernel) {
+    switch (kernel) {
+    case ConversionKernel::Avx512:
+        return avx512Available();
+    case ConversionKernel::Avx2:
+        return avx2Available();
+    default:
+        return true;
+    }
 }
 
 void convertRows(const Frame& src, Frame& dst, int y0, int y1) {
@@ -239,7 +262,14 @@ void convertRows(const Frame& src, Frame& dst, int y0, int y1) {
 } // namespace detail
 
 const char* conversionBackend() {
-    return detail::avx2Available() && detail::g_useAvx2.load() ? "avx2" : "portable";
+    switch (detail::effectiveKernel()) {
+    case detail::ConversionKernel::Avx512:
+        return "avx512";
+    case detail::ConversionKernel::Avx2:
+        return "avx2";
+    default:
+        return "portable";
+    }
 }
 
 namespace {

@@ -19,5 +19,11 @@ int yuv420RowPairAvx2(const std::uint8_t* y0, const std::uint8_t* y1, const std:
                       const std::uint8_t* v, int cStep, std::uint8_t* d0, std::uint8_t* d1,
                       int width, PackedTarget target);
 bool avx2Available();
+/// The same with AVX-512 (F, BW), 64 pixels at a time; only callable when
+/// avx512Available().
+int yuv420RowPairAvx512(const std::uint8_t* y0, const std::uint8_t* y1, const std::uint8_t* u,
+                        const std::uint8_t* v, int cStep, std::uint8_t* d0, std::uint8_t* d1,
+                        int width, PackedTarget target);
+bool avx512Available();
 
 } // namespace te::detail

@@ -2,8 +2,8 @@
 // CPU, in three implementations that produce identical bytes:
 //
 //  - convertFrameReference(): scalar, one pixel at a time — the definition;
-//  - convertFrame(): the fast single-thread path (AVX2 kernels for the 4:2:0
-//    formats when the CPU has them, portable loops otherwise);
+//  - convertFrame(): the fast single-thread path (AVX-512 or AVX2 kernels for
+//    the 4:2:0 formats when the CPU has them, portable loops otherwise);
 //  - ParallelConverter (ParallelConverter.hpp): the fast path split over a
 //    persistent pool of threads.
 //
@@ -47,7 +47,7 @@ void checkFrame(const Frame& frame);
 /// A Frame of `size` in `format` with storage allocated (contents undefined).
 Frame makeFrame(PixelFormat format, cv::Size size);
 
-/// Which kernels convertFrame uses on this CPU for 4:2:0 input: "avx2" or "portable".
+/// Which kernels convertFrame uses for 4:2:0 input: "avx512", "avx2" or "portable".
 const char* conversionBackend();
 
 namespace detail {
@@ -56,9 +56,13 @@ namespace detail {
 /// shape. Only for destinations BGR, RGB, BGRA, RGBA and GRAY. The building
 /// block of convertFrame (whole image) and ParallelConverter (bands).
 void convertRows(const Frame& src, Frame& dst, int rowBegin, int rowEnd);
-/// Chooses between AVX2 and portable kernels (tests and benchmarks force
-/// "portable" to compare the two); returns the previous choice.
-bool setUseAvx2(bool enabled);
+/// Which 4:2:0 kernels to use: Auto picks the best the CPU has; the others
+/// force one (falling back to Portable when the CPU lacks it), so tests and
+/// benchmarks can compare them. Returns the previous choice.
+enum class ConversionKernel { Auto, Avx512, Avx2, Portable };
+ConversionKernel setConversionKernel(ConversionKernel kernel);
+/// Whether this CPU (and build) can run `kernel`.
+bool conversionKernelAvailable(ConversionKernel kernel);
 } // namespace detail
 
 } // namespace te

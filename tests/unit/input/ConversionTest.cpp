@@ -39,6 +39,20 @@ std::string name(PixelFormat a, PixelFormat b, cv::Size s) {
            "x" + std::to_string(s.height);
 }
 
+using Kernel = te::detail::ConversionKernel;
+
+/// The 4:2:0 kernels this CPU can run (the portable one always).
+std::vector<Kernel> kernels() {
+    std::vector<Kernel> k;
+    for (Kernel c : {Kernel::Avx512, Kernel::Avx2, Kernel::Portable})
+        if (te::detail::conversionKernelAvailable(c))
+            k.push_back(c);
+    return k;
+}
+const char* kernelName(Kernel k) {
+    return k == Kernel::Avx512 ? "avx512" : k == Kernel::Avx2 ? "avx2" : "portable";
+}
+
 bool same(const te::Frame& a, const te::Frame& b) {
     return a.format == b.format && a.size == b.size && a.pixels.size() == b.pixels.size() &&
            a.pixels.type() == b.pixels.type() && cv::norm(a.pixels, b.pixels, cv::NORM_INF) == 0;
@@ -166,8 +180,8 @@ const std::vector<cv::Size> kEven = {{2, 2}, {16, 2}, {18, 4}, {34, 6}, {50, 38}
 const std::vector<cv::Size> kOdd = {{1, 1}, {3, 5}, {31, 17}, {33, 8}, {2, 3}, {66, 7}};
 
 TEST(Conversion, FastEqualsReferenceForEveryFormatPair) {
-    for (bool avx2 : {true, false}) {
-        const bool before = te::detail::setUseAvx2(avx2);
+    for (Kernel kernel : kernels()) {
+        const Kernel before = te::detail::setConversionKernel(kernel);
         for (const auto& sizes : {kEven, kOdd})
             for (const cv::Size s : sizes)
                 for (PixelFormat from : kAll) {
@@ -181,10 +195,10 @@ TEST(Conversion, FastEqualsReferenceForEveryFormatPair) {
                         te::convertFrameReference(src, to, ref);
                         te::convertFrame(src, to, fast);
                         ASSERT_TRUE(same(ref, fast))
-                            << name(from, to, s) << (avx2 ? " avx2" : " portable");
+                            << name(from, to, s) << " " << kernelName(kernel);
                     }
                 }
-        te::detail::setUseAvx2(before);
+        te::detail::setConversionKernel(before);
     }
 }
 
@@ -213,13 +227,13 @@ TEST(Conversion, FastPathsAreExactForEveryYuvTriple) {
                             std::pair{PixelFormat::BGR, int(cv::COLOR_YUV2BGR_NV21)}}) {
         cv::Mat oracle;
         cv::cvtColor(src.pixels, oracle, code);
-        for (bool avx2 : {true, false}) {
-            const bool before = te::detail::setUseAvx2(avx2);
+        for (Kernel kernel : kernels()) {
+            const Kernel before = te::detail::setConversionKernel(kernel);
             te::Frame fast;
             te::convertFrame(src, to, fast);
-            te::detail::setUseAvx2(before);
+            te::detail::setConversionKernel(before);
             EXPECT_EQ(cv::norm(fast.pixels, oracle, cv::NORM_INF), 0)
-                << te::toString(to) << (avx2 ? " avx2" : " portable");
+                << te::toString(to) << " " << kernelName(kernel);
         }
     }
 }
