@@ -33,7 +33,7 @@ struct CalibrateArgs {
     double duration = 120;
     std::string coverageGrid = "12x9";
     bool fixAspect = false, zeroTangent = false, fixK3 = false, rational = false,
-         fixPrincipalPoint = false, verbose = false;
+         fixPrincipalPoint = false, verbose = false, thorough = false;
 };
 
 cv::Size parseSize(const std::string& text, const std::string& option) {
@@ -110,6 +110,9 @@ Command addCalibrateCommand(CLI::App& app) {
     cmd->add_flag("--rational", a->rational, "8-coefficient rational model (CALIB_RATIONAL_MODEL)");
     cmd->add_flag("--fix-principal-point", a->fixPrincipalPoint,
                   "Keep the principal point at the image centre (CALIB_FIX_PRINCIPAL_POINT)");
+    cmd->add_flag("--thorough", a->thorough,
+                  "Chessboard: search every view fully, also those a quick check rejects (slow "
+                  "on views without a board)");
     cmd->add_flag("-v,--verbose", a->verbose, "Also log every rejected video frame");
 
     return {cmd, [a]() -> int {
@@ -140,6 +143,7 @@ Command addCalibrateCommand(CLI::App& app) {
                 o.outlierFactor = a->outlierFactor;
                 o.outlierMinError = a->outlierMinError;
                 o.minMotion = a->minMotion;
+                o.fastCheck = !a->thorough;
                 o.coverageGrid = parseSize(a->coverageGrid, "--coverage-grid");
                 o.flags = (a->fixAspect ? cv::CALIB_FIX_ASPECT_RATIO : 0) |
                           (a->zeroTangent ? cv::CALIB_ZERO_TANGENT_DIST : 0) |

@@ -142,10 +142,6 @@ CalibrationResult runCalibration(const CalibrationJob& job) {
     CalibratorOptions options = job.calibrator;
     if (options.minMotion < 0)
         options.minMotion = job.input.images.empty() ? 0.02 : 0.0;
-    if (!job.input.images.empty())
-        options.fastCheck = false;
-    else
-        options.fastCheck = true;
     Calibrator cal(options);
     logInfo("calibrate: looking for a " + options.pattern.describe());
     if (!job.input.images.empty())

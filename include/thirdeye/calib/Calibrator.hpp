@@ -70,8 +70,11 @@ struct CalibratorOptions {
     /// every accepted view; 0 accepts near-duplicates (right for photos,
     /// CalibrationJob uses 0.02 for video and camera frames).
     double minMotion = 0;
-    bool fastCheck = false; // CALIB_CB_FAST_CHECK: quick reject of frames without a board
-    int flags = 0;          // cv::CALIB_* flags for cv::calibrateCamera
+    /// CALIB_CB_FAST_CHECK: a quick test skips the slow full chessboard search
+    /// in views without a board (7-11 s for a 640x480 frame of noise without
+    /// it, 0.1 s with it); off searches every view thoroughly.
+    bool fastCheck = true;
+    int flags = 0; // cv::CALIB_* flags for cv::calibrateCamera
     cv::Size coverageGrid{12, 9};
 };
 
