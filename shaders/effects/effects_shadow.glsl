@@ -23,8 +23,10 @@ vec3 shadowTowardLight(vec3 p) {
     return uLightPerspective ? normalize(uLightPosition - p) : uLightToward;
 }
 
+// A texel still at the cleared depth (1) holds no caster: it never shadows,
+// whatever a receiver beyond the far plane compares with it.
 float shadowCompare(vec2 uv, float reference) {
-    return texture(uShadowMap, uv).r < reference ? 1.0 : 0.0;
+    return texture(uShadowMap, uv).r < min(reference, 0.99999) ? 1.0 : 0.0;
 }
 
 // How much of the light is blocked at world point p with normal n: 0 = lit,

@@ -2,6 +2,8 @@
 #include <cassert>
 #include <cmath>
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 #include <thirdeye/core/Stats.hpp>
 #include <thirdeye/effects/LightEstimator.hpp>
 
@@ -261,6 +263,21 @@ LightUniforms lightUniforms(const LightEstimationOptions& o, const LightEstimate
         }
     }
     return u;
+}
+
+glm::vec3 followEstimatedLight(const glm::vec3& configured, const LightEstimate& e,
+                               const glm::mat4& view, float minDirectionality) {
+    const float len = std::sqrt(glm::dot(configured, configured));
+    const glm::vec3 c = len > 0 ? configured / len : glm::vec3(0, 0, 1);
+    if (!e.valid || e.directionality < minDirectionality)
+        return c;
+    // Camera -> world: the inverse (transpose) of the view's rotation.
+    const glm::vec3 d = glm::transpose(glm::mat3(view)) * e.direction;
+    const float h = std::sqrt(d.x * d.x + d.y * d.y);
+    const float horizontal = std::sqrt(std::max(0.0f, 1.0f - c.z * c.z));
+    if (h < 1e-3f || horizontal < 1e-3f)
+        return c;
+    return {d.x / h * horizontal, d.y / h * horizontal, c.z};
 }
 
 } // namespace te

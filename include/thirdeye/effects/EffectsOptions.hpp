@@ -10,7 +10,7 @@
 // the printed marker, z out of the table, metres (tracker.patternwidth units).
 //
 //   shadow = { mapsize = 2048; filter = poisson; opacity = 0.6;
-//              light = { direction = -0.5, -0.35, 1.0; } }
+//              light = { direction = -0.5, 0.45, 1.0; } }
 //   refraction = { mode = screen; index = 0.67; }
 //
 //   te::Schema s; te::declareEffectsParameters(s);
@@ -48,7 +48,7 @@ const char* toString(RefractionMode mode);
 struct ShadowLight {
     LightType type = LightType::Directional;
     /// Directional: direction towards the light (normalised when used).
-    glm::vec3 direction{-0.5f, -0.35f, 1.0f};
+    glm::vec3 direction{-0.5f, 0.45f, 1.0f};
     /// Spot: where the light is and where it points, m.
     glm::vec3 position{-0.15f, -0.1f, 0.3f};
     glm::vec3 target{0.0f, 0.0f, 0.0f};

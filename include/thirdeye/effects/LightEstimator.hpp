@@ -26,6 +26,7 @@
 #pragma once
 
 #include <array>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <opencv2/core.hpp>
 #include <thirdeye/effects/EffectsOptions.hpp>
@@ -122,5 +123,15 @@ double colorTemperature(const glm::vec3& srgb);
 /// the estimate and tinted by its illuminant (white balance) when
 /// estimation is enabled and the estimate valid.
 LightUniforms lightUniforms(const LightEstimationOptions& options, const LightEstimate& estimate);
+
+/// The shadow light's direction (towards the light, world = marker
+/// coordinates, z up) turned to follow an estimate (shadow.light.followestimate):
+/// the azimuth about the world z axis of the estimated direction, the
+/// elevation of `configured`. `view` maps world to the OpenGL camera (the
+/// marker's modelMatrix). Returns `configured` (normalised) when the
+/// estimate is invalid, less directional than `minDirectionality`, or points
+/// straight along z.
+glm::vec3 followEstimatedLight(const glm::vec3& configured, const LightEstimate& estimate,
+                               const glm::mat4& view, float minDirectionality = 0.02f);
 
 } // namespace te

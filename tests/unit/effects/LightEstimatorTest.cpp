@@ -1,5 +1,6 @@
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -255,4 +256,22 @@ TEST(LightEstimator, UpdateReusesItsBuffers) {
         est.update(bgrFrame(texture({320, 240}, 0.5 + 0.1 * i), i));
     EXPECT_EQ(est.thumbnail().data, thumb);
     EXPECT_EQ(est.environment().face(0).data, face);
+}
+
+TEST(LightEstimator, TheShadowLightFollowsTheEstimatedAzimuth) {
+    // A camera looking along world +y, tilted down: world -> OpenGL camera.
+    const glm::mat4 view = glm::lookAt(glm::vec3(0, -0.4f, 0.3f), glm::vec3(0), glm::vec3(0, 0, 1));
+    LightEstimate e;
+    e.valid = true;
+    e.directionality = 0.3f;
+    e.direction = glm::normalize(glm::vec3(-1.0f, 0.1f, 0.2f)); // to the camera's left
+    const glm::vec3 configured = glm::normalize(glm::vec3(0.3f, -0.4f, 1.0f));
+    const glm::vec3 d = followEstimatedLight(configured, e, view);
+    EXPECT_NEAR(glm::length(d), 1.0f, 1e-5f);
+    EXPECT_NEAR(d.z, configured.z, 1e-5f); // elevation kept
+    EXPECT_LT(d.x, -0.3f);                 // the camera's left is world -x here
+    // Too uniform an estimate, or none: the configured light.
+    e.directionality = 0.0f;
+    EXPECT_EQ(followEstimatedLight(configured, e, view), configured);
+    EXPECT_EQ(followEstimatedLight(configured, LightEstimate{}, view), configured);
 }
