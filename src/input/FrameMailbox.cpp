@@ -1,3 +1,4 @@
+#include <atomic>
 #include <chrono>
 #include <thirdeye/input/FrameMailbox.hpp>
 #include <utility>
@@ -8,7 +9,8 @@ bool ownsPixelsExclusively(const Frame& frame) {
     const cv::Mat& m = frame.pixels;
     if (!m.u)
         return m.data == nullptr; // user-allocated data is never ours to recycle
-    return CV_XADD(&m.u->refcount, 0) == 1;
+    // OpenCV changes refcount atomically; read it the same way.
+    return std::atomic_ref<int>(m.u->refcount).load(std::memory_order_acquire) == 1;
 }
 
 bool FrameMailbox::publish(Frame& frame) {
