@@ -236,7 +236,7 @@ void doMerge(Node& dst, const Node& src) {
     for (const auto& c : src.children) {
         Node* d = dst.child(c->name);
         if (!d)
-            dst.children.push_back(c->clone());
+            dst.adopt(c->clone());
         else if (d->group)
             doMerge(*d, *c);
         else {
@@ -375,14 +375,7 @@ bool ParameterList::remove(std::string_view path) {
                        ? &root()
                        : const_cast<Node*>(findNode(root(), path.substr(0, dot)));
     const std::string_view name = dot == std::string_view::npos ? path : path.substr(dot + 1);
-    auto& kids = parent->children;
-    for (auto it = kids.begin(); it != kids.end(); ++it) {
-        if ((*it)->name == name) {
-            kids.erase(it);
-            return true;
-        }
-    }
-    return false;
+    return parent->removeChild(name);
 }
 
 std::vector<std::string> ParameterList::keys() const {

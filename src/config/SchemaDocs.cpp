@@ -45,6 +45,28 @@ struct DocNode {
     }
 };
 
+// "# text" lines of at most 100 columns (longer words stay whole).
+std::string commentLines(const std::string& pad, const std::string& text) {
+    constexpr std::size_t kWidth = 100;
+    std::string out, line = pad + "#";
+    std::size_t start = 0;
+    while (start < text.size()) {
+        auto end = text.find(' ', start);
+        if (end == std::string::npos)
+            end = text.size();
+        const std::string word = text.substr(start, end - start);
+        start = end + 1;
+        if (word.empty())
+            continue;
+        if (line.size() + 1 + word.size() > kWidth && line.size() > pad.size() + 1) {
+            out += line + "\n";
+            line = pad + "#";
+        }
+        line += " " + word;
+    }
+    return out + line + "\n";
+}
+
 void writeDefaults(const Schema& s, const DocNode& node, int indent, std::string& out) {
     const std::string pad(static_cast<std::size_t>(indent) * 4, ' ');
     bool first = true;
@@ -63,12 +85,12 @@ void writeDefaults(const Schema& s, const DocNode& node, int indent, std::string
             if (!allowed.empty())
                 comment += "; " + allowed;
             comment += ")";
-            out += pad + "# " + comment + "\n";
+            out += commentLines(pad, comment);
             out += pad + c->name + " = " + p.defaultValue.toPlf() + ";\n";
             continue;
         }
         if (const std::string* doc = groupDoc(s, c->path))
-            out += pad + "# " + oneLine(*doc) + "\n";
+            out += commentLines(pad, oneLine(*doc));
         out += pad + c->name + " = {\n";
         writeDefaults(s, *c, indent + 1, out);
         out += pad + "}\n";

@@ -18,6 +18,12 @@
 // asked for (never the reverse); a single value is accepted where a vector is
 // asked for. Anything else throws te::Error naming the key, the expected and
 // the found type, and where the value was written.
+//
+// Errors are te::Error with complete messages ("file:line:column: what", then
+// the line quoted with a caret). Within one text a value may be set only once
+// (a group may be reopened); a later file or set() may replace values but
+// never turn a group into a value or back. The syntax is in
+// docs/config-format.md; the grammar in src/config/Parser.hpp.
 #pragma once
 
 #include <filesystem>

@@ -8,16 +8,23 @@
 //
 //   void declareInputParameters(te::Schema& s) {
 //       s.group("input", "Where frames come from");
-//       s.add("input.mode", "synthetic", "Frame source").oneOf({"camera", "video", "image",
-//       "synthetic"}); s.add("input.size.width", 1920, "Requested frame width").range(16,
-//       16384).unit("px");
+//       s.add("input.mode", "synthetic", "Frame source")
+//           .oneOf({"camera", "video", "image", "synthetic"});
+//       s.add("input.size.width", 1920, "Requested frame width").range(16, 16384).unit("px");
 //   }
 //   InputOptions inputOptions(const te::ParameterList& pl);   // pl.get<...>() per field
 //
+// The type of a parameter is the type of its default: `1920` declares an int,
+// `30.0` a float (ints are accepted for it), `"x"` a string, `true` a bool, a
+// Value::List a list (an empty one through addList). The ParamSpec& that add()
+// returns is for chaining; it is invalidated by the next add().
+//
 // validate() reports, as te::Error, with file:line:column of the offending
-// value: an unknown key (with "did you mean 'input.mode'?" for near misses),
-// a wrong type (key, expected and found type), a value out of range or not
-// among the allowed values (listing them), or a failed custom check.
+// value and its line quoted: an unknown key (with "did you mean 'input.mode'?"
+// for near misses), a wrong type (key, expected and found type), a value out
+// of range or not among the allowed values (listing them), or a failed custom
+// check. Mistakes in the declarations themselves (a path declared twice, a
+// default outside its own range) are programmer errors: std::logic_error.
 #pragma once
 
 #include <functional>
