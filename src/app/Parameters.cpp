@@ -1,5 +1,6 @@
 #include <thirdeye/app/AppOptions.hpp>
 #include <thirdeye/app/Parameters.hpp>
+#include <thirdeye/input/InputOptions.hpp>
 #include <thirdeye/render/RenderOptions.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
 
@@ -12,6 +13,7 @@ Schema frameworkSchema() {
     Schema s;
     s.add("windowtitle", "ThirdEye", "Title of the window (thesis Program 3)");
     declareAppParameters(s);
+    declareInputParameters(s);
     declareRenderParameters(s);
     declareTrackerParameters(s);
     return s;
