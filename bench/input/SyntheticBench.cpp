@@ -4,6 +4,7 @@
 // README picture (frame 40 of a four-marker orbit, 1920x1080 rendered,
 // shown at 960x540): how docs/images/synthetic-frame.png was made.
 #include <cstdio>
+#include <ctime>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -66,18 +67,23 @@ int main(int argc, char** argv) {
     nv21.pixelFormat = te::PixelFormat::NV21;
     cases.push_back({"default, NV21 output", nv21});
 
-    std::printf("synthetic 1920x1080, ms per frame (median of %d frames)\n", frames);
-    std::printf("%-42s %8s %8s %8s %8s %8s %8s\n", "case", "setup", "table", "markers", "degrade",
-                "output", "total");
+    std::printf("synthetic 1920x1080, ms per frame (median of %d frames); wall time per stage, "
+                "and the process CPU time per frame (all threads; what load on a shared machine "
+                "does not inflate)\n",
+                frames);
+    std::printf("%-42s %8s %8s %8s %8s %8s %8s %8s\n", "case", "setup", "table", "markers",
+                "degrade", "output", "total", "cpu");
     for (auto& c : cases) {
         const double t0 = te::nowSeconds();
         te::SyntheticScene scene(c.options);
         const double setup = 1e3 * (te::nowSeconds() - t0);
         te::Frame f;
         scene.render(0, f); // builds the marker bitmaps it needs
-        std::vector<double> table, markers, degrade, output, total;
+        std::vector<double> table, markers, degrade, output, total, cpu;
         for (int i = 1; i <= frames; ++i) {
+            const std::clock_t c0 = std::clock();
             scene.render(i, f);
+            cpu.push_back(1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC);
             const auto t = scene.lastTimings();
             table.push_back(t.table);
             markers.push_back(t.markers);
@@ -85,10 +91,10 @@ int main(int argc, char** argv) {
             output.push_back(t.output);
             total.push_back(t.total);
         }
-        std::printf("%-42s %8.1f %8.2f %8.2f %8.2f %8.2f %8.2f\n", c.name, setup,
+        std::printf("%-42s %8.1f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f\n", c.name, setup,
                     te::percentile(table, 50), te::percentile(markers, 50),
                     te::percentile(degrade, 50), te::percentile(output, 50),
-                    te::percentile(total, 50));
+                    te::percentile(total, 50), te::percentile(cpu, 50));
     }
     return 0;
 }
