@@ -196,6 +196,14 @@ TEST(ImageListSource, TruncatedPngIsAnErrorNamingIt) {
     EXPECT_NE(e.find("input.imagelist: cannot read image '" + cut + "'"), std::string::npos) << e;
 }
 
+TEST(ImageListSource, ADirectoryIsAnErrorNamingIt) {
+    TempDir dir;
+    const std::string folder = dir.file("photos.jpg");
+    fs::create_directories(folder);
+    EXPECT_EQ(errorOf([&] { te::ImageListSource s({{folder}}); }),
+              "input.imagelist: cannot open '" + folder + "': it is a directory");
+}
+
 TEST(ImageListSource, UnreadableFileIsAnErrorNamingIt) {
     TempDir dir;
     const std::string locked = dir.file("locked.png");
