@@ -116,11 +116,18 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
             cv::cornerSubPix(gray, c, cv::Size(w, w), cv::Size(-1, -1), m_subpixCriteria);
         }
     }
+    // OpenCV 4.6's AprilTag refinement keeps AprilTag's pixel convention
+    // (centres at half-integers): its corners sit about +0.5 px off
+    // (measured +0.43 px mean on the synthetic sweep, where subpix and
+    // contour are within 0.003 px). Move them back to OpenCV's convention.
+    const float shift =
+        params->cornerRefinementMethod == cv::aruco::CORNER_REFINE_APRILTAG ? -0.5f : 0.0f;
     for (std::size_t i = 0; i < m_ids.size(); ++i) {
         Detection d;
         d.id = m_ids[i];
         for (int k = 0; k < 4; ++k)
-            d.corners[k] = m_corners[i][k] + offset;
+            d.corners[static_cast<std::size_t>(k)] =
+                m_corners[i][static_cast<std::size_t>(k)] + offset + cv::Point2f(shift, shift);
         out.push_back(d);
     }
 }

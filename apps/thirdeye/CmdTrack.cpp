@@ -1,0 +1,312 @@
+// thirdeye track: runs only the input and the tracker, on any source, and
+// writes what was found per frame as JSON lines (one object per frame), then
+// a summary (frames, detection rate per id, ms per frame) to stderr — so
+// tracking results can be scripted and compared.
+//   thirdeye track --frames 100                      (the default synthetic scene)
+//   thirdeye track configs/model.plf --frames 100
+//   thirdeye track photo.jpg --set tracker.aruco.dictionary=DICT_4X4_50
+//   thirdeye track clip.mp4 --set tracker.video.enabled=true --output clip.jsonl
+//
+// Each line: {"frame", "time", "fullSearch", "ms", "markers": [{"id",
+// "corners" [[x, y] x4], "center", "rvec", "tvec", "modelMatrix" (16 values,
+// column-major, marker -> OpenGL camera), "reprojectionError",
+// "ambiguous"}], "board": {...} or null}. Conventions: docs/tracking.md.
+// --output writes to a temporary file renamed into place when complete.
+#include "Command.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thirdeye/app/Parameters.hpp>
+#include <thirdeye/config/Schema.hpp>
+#include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/Log.hpp>
+#include <thirdeye/core/Stats.hpp>
+#include <thirdeye/input/InputOptions.hpp>
+#include <thirdeye/tracking/Tracker.hpp>
+#include <unistd.h>
+
+namespace te::cli {
+
+namespace {
+
+struct TrackArgs {
+    std::vector<std::string> inputs;
+    std::vector<std::string> overrides;
+    std::int64_t frames = 0;
+    std::string output;
+};
+
+std::atomic<bool> g_stop{false};
+extern "C" void onSignal(int) {
+    g_stop = true;
+}
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return s;
+}
+
+bool isImage(const std::string& ext) {
+    for (const char* e :
+         {".jpg", ".jpeg", ".png", ".bmp", ".tif", ".tiff", ".webp", ".pgm", ".ppm", ".pnm"})
+        if (ext == e)
+            return true;
+    return false;
+}
+
+// A file name as a .plf string value.
+std::string plfString(const std::string& s) {
+    std::string q = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\')
+            q += '\\';
+        q += c;
+    }
+    return q + "\"";
+}
+
+// Splits the positional arguments into configuration files and input files;
+// input files become input.* overrides placed before the user's --set.
+void classify(const std::vector<std::string>& inputs, std::vector<std::filesystem::path>& configs,
+              std::vector<std::string>& overrides) {
+    std::vector<std::string> images, videos;
+    for (const auto& in : inputs) {
+        const std::string ext = lower(std::filesystem::path(in).extension().string());
+        if (ext == ".plf")
+            configs.emplace_back(in);
+        else if (isImage(ext))
+            images.push_back(in);
+        else
+            videos.push_back(in);
+    }
+    if (!images.empty() && !videos.empty())
+        throw Error("give images or one video, not both (got '" + images.front() + "' and '" +
+                    videos.front() + "')");
+    if (videos.size() > 1)
+        throw Error("give one video file (got '" + videos[0] + "' and '" + videos[1] + "')");
+    if (!images.empty()) {
+        std::string list;
+        for (const auto& i : images)
+            list += (list.empty() ? "" : ", ") + plfString(i);
+        overrides.push_back("input.mode=image");
+        overrides.push_back("input.imagelist=" + list);
+    } else if (!videos.empty()) {
+        overrides.push_back("input.mode=video");
+        overrides.push_back("input.videofile=" + plfString(videos[0]));
+    }
+}
+
+nlohmann::json vec(const cv::Vec3d& v) {
+    return {v[0], v[1], v[2]};
+}
+
+nlohmann::json mat(const glm::mat4& m) {
+    nlohmann::json a = nlohmann::json::array();
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            a.push_back(m[c][r]);
+    return a;
+}
+
+nlohmann::json frameJson(const Frame& f, const TrackingResult& r, bool haveBoard, double ms) {
+    nlohmann::json markers = nlohmann::json::array();
+    for (const MarkerInfo& m : r.markers) {
+        nlohmann::json corners = nlohmann::json::array();
+        for (const auto& c : m.corners)
+            corners.push_back({c.x, c.y});
+        markers.push_back({{"id", m.id},
+                           {"corners", corners},
+                           {"center", {m.center.x, m.center.y}},
+                           {"rvec", vec(m.rvec)},
+                           {"tvec", vec(m.tvec)},
+                           {"modelMatrix", mat(m.modelMatrix)},
+                           {"reprojectionError", m.reprojectionError},
+                           {"ambiguous", m.ambiguous}});
+    }
+    nlohmann::json board = nullptr;
+    if (haveBoard) {
+        board = {{"found", r.board.found},
+                 {"markersUsed", r.board.markersUsed},
+                 {"pointsUsed", r.board.pointsUsed}};
+        if (r.board.found) {
+            board["rvec"] = vec(r.board.rvec);
+            board["tvec"] = vec(r.board.tvec);
+            board["modelMatrix"] = mat(r.board.modelMatrix);
+            board["reprojectionError"] = r.board.reprojectionError;
+            board["fromCharucoCorners"] = r.board.fromCharucoCorners;
+        }
+    }
+    return {{"frame", f.index}, {"time", f.mediaTime}, {"fullSearch", r.fullSearch},
+            {"ms", ms},         {"markers", markers},  {"board", board}};
+}
+
+// The output file: a temporary name, renamed into place by commit().
+class OutputFile {
+public:
+    explicit OutputFile(const std::string& path) : m_final(path) {
+        if (path.empty())
+            return;
+        m_temp = m_final;
+        m_temp += ".tmp-" + std::to_string(::getpid());
+        m_out.open(m_temp);
+        if (!m_out)
+            throw Error("--output: cannot write '" + m_temp.string() +
+                        "' (does the folder exist?)");
+    }
+    ~OutputFile() {
+        if (!m_temp.empty() && !m_committed) {
+            m_out.close();
+            std::error_code ec;
+            std::filesystem::remove(m_temp, ec);
+        }
+    }
+    std::ostream& stream() { return m_temp.empty() ? std::cout : m_out; }
+    void commit() {
+        if (m_temp.empty())
+            return;
+        m_out.close();
+        if (!m_out)
+            throw Error("--output: writing '" + m_temp.string() + "' failed");
+        std::error_code ec;
+        std::filesystem::rename(m_temp, m_final, ec);
+        if (ec)
+            throw Error("--output: cannot rename '" + m_temp.string() + "' to '" +
+                        m_final.string() + "': " + ec.message());
+        m_committed = true;
+    }
+
+private:
+    std::filesystem::path m_final, m_temp;
+    std::ofstream m_out;
+    bool m_committed = false;
+};
+
+int runTrack(const TrackArgs& a) {
+    std::vector<std::filesystem::path> configs;
+    std::vector<std::string> overrides;
+    classify(a.inputs, configs, overrides);
+    overrides.insert(overrides.end(), a.overrides.begin(), a.overrides.end());
+
+    Schema schema = frameworkSchema();
+    if (!schema.find("input.mode"))
+        declareInputParameters(schema);
+    if (!schema.find("tracker.backend"))
+        declareTrackerParameters(schema);
+    const ParameterList pl = loadConfiguration(schema, configs, overrides);
+
+    const InputOptions inOpt = inputOptions(pl);
+    const TrackerOptions trOpt = trackerOptions(pl);
+    std::unique_ptr<FrameSource> source = makeFrameSource(inOpt);
+    const SourceInfo info = source->info();
+    if (!a.output.empty() && a.frames == 0 && info.frameCount < 0)
+        throw Error("the source (" + info.name +
+                    ") has no end; give --frames N to write --output (or set "
+                    "input.synthetic.frames)");
+
+    OutputFile out(a.output);
+    Frame frame;
+    std::unique_ptr<Tracker> tracker;
+    Stats stats;
+    const auto trackStage = stats.stage("tracking (ms per frame)");
+    const auto detectStage = stats.stage("  detection");
+    const auto poseStage = stats.stage("  pose, filter, board");
+    std::map<int, std::int64_t> seen; // id -> frames it was found in
+    std::int64_t frames = 0, withMarkers = 0, boardFound = 0;
+
+    g_stop = false;
+    auto previous = std::signal(SIGINT, onSignal);
+    while (!g_stop && (a.frames == 0 || frames < a.frames) && source->read(frame)) {
+        if (!tracker) {
+            // The camera: the calibration file; for synthetic frames without
+            // one, the exact camera they were rendered with.
+            if (trOpt.calibrationFile.empty() && frame.truth) {
+                logInfo("tracker: using the synthetic scene's camera (no tracker.calibrationfile)");
+                tracker = makeTracker(trOpt, CameraModel(frame.truth->camera, "synthetic scene"));
+            } else {
+                tracker = makeTracker(trOpt, trackerCamera(trOpt));
+            }
+        }
+        const double t0 = nowSeconds();
+        const TrackingResult& r = tracker->track(frame);
+        const double ms = 1e3 * (nowSeconds() - t0);
+        stats.add(trackStage, ms);
+        stats.add(detectStage, r.detectMs);
+        stats.add(poseStage, r.poseMs);
+        ++frames;
+        withMarkers += r.markers.empty() ? 0 : 1;
+        boardFound += r.board.found ? 1 : 0;
+        for (const auto& m : r.markers) {
+            bool dup = false;
+            for (const auto& o : r.markers) {
+                if (&o == &m)
+                    break;
+                dup = dup || o.id == m.id;
+            }
+            if (!dup)
+                ++seen[m.id];
+        }
+        out.stream() << frameJson(frame, r, trOpt.board.type != BoardType::None, ms).dump() << '\n';
+    }
+    std::signal(SIGINT, previous);
+    if (source->state() == SourceState::Failed)
+        logError("thirdeye track: the source stopped: " + source->error());
+    out.commit();
+
+    // Summary.
+    std::ostream& e = std::cerr;
+    e << "thirdeye track: " << frames << " frames from " << info.name << ", backend "
+      << toString(trOpt.backend) << "; markers in " << withMarkers << " frames";
+    if (trOpt.board.type != BoardType::None)
+        e << ", board pose in " << boardFound << " frames";
+    e << "\n";
+    if (frames > 0) {
+        e << "detection rate per id (frames with the id / frames):\n";
+        for (const auto& [id, n] : seen) {
+            char line[96];
+            std::snprintf(line, sizeof line, "  id %4d: %6.1f %%  (%lld/%lld)\n", id,
+                          100.0 * static_cast<double>(n) / static_cast<double>(frames),
+                          static_cast<long long>(n), static_cast<long long>(frames));
+            e << line;
+        }
+        if (seen.empty())
+            e << "  (no markers found)\n";
+        e << stats.report();
+    }
+    if (!a.output.empty())
+        e << "wrote " << a.output << "\n";
+    return source->state() == SourceState::Failed ? 1 : 0;
+}
+
+} // namespace
+
+Command addTrackCommand(CLI::App& app) {
+    auto a = std::make_shared<TrackArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "track", "Run input and tracking only; write the markers of each frame as JSON lines");
+    cmd->add_option("inputs", a->inputs,
+                    "Configuration files (.plf, merged in order) and/or an input: image files "
+                    "(an image list) or one video file; none: the configured (default: synthetic) "
+                    "input");
+    cmd->add_option("--set", a->overrides,
+                    "Override a parameter after the files: path=value, e.g. --set "
+                    "tracker.backend=apriltag (repeatable)")
+        ->type_name("PATH=VALUE")
+        ->allow_extra_args(false);
+    cmd->add_option("--frames", a->frames, "Stop after N frames (default: the end of the source)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--output", a->output,
+                    "Write the JSON lines to this file instead of stdout (written to a "
+                    "temporary name, renamed when complete)");
+    return {cmd, [a]() -> int { return runTrack(*a); }};
+}
+
+} // namespace te::cli
