@@ -33,7 +33,7 @@ asan:
 	@$(MAKE) --no-print-directory test PRESET=asan
 
 fuzz: deps
-	@cmake --preset fuzz >/dev/null && cmake --build build/fuzz -j $(JOBS)
+	@cmake --preset fuzz >/dev/null && cmake --build build/fuzz -j $(JOBS) --target fuzzers
 	@scripts/run-fuzzers build/fuzz $(or $(FUZZ_SECONDS),60)
 
 docs: build

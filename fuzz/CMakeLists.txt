@@ -1,7 +1,6 @@
 # libFuzzer targets (clang; the `fuzz` preset compiles everything with
 # -fsanitize=fuzzer-no-link,address,undefined). Each target is an executable
-# fuzz_<name>;
-# scripts/run-fuzzers runs every one for a bounded time.
+# fuzz_<name>; scripts/run-fuzzers runs every one for a bounded time.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "THIRDEYE_BUILD_FUZZERS needs clang (use `cmake --preset fuzz`)")
 endif()
@@ -16,3 +15,7 @@ endfunction()
 
 # Seeds: fuzz/corpus/<name>/ (found by run-fuzzers from the binary's name).
 te_add_fuzzer(plf SOURCES PlfFuzzer.cpp LIBS thirdeye::config)
+te_add_fuzzer(schema SOURCES SchemaFuzzer.cpp LIBS thirdeye::config)
+
+# `make fuzz` builds only this (not the whole project again with clang).
+add_custom_target(fuzzers DEPENDS fuzz_plf)
