@@ -5,17 +5,18 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "THIRDEYE_BUILD_FUZZERS needs clang (use `cmake --preset fuzz`)")
 endif()
 
+# `make fuzz` builds only the target `fuzzers` (not the whole project again with clang).
+add_custom_target(fuzzers)
+
 function(te_add_fuzzer name)
   cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(fuzz_${name} ${F_SOURCES})
   target_link_libraries(fuzz_${name} PRIVATE ${F_LIBS})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   te_set_warnings(fuzz_${name})
+  add_dependencies(fuzzers fuzz_${name})
 endfunction()
 
 # Seeds: fuzz/corpus/<name>/ (found by run-fuzzers from the binary's name).
 te_add_fuzzer(plf SOURCES PlfFuzzer.cpp LIBS thirdeye::config)
 te_add_fuzzer(schema SOURCES SchemaFuzzer.cpp LIBS thirdeye::config)
-
-# `make fuzz` builds only this (not the whole project again with clang).
-add_custom_target(fuzzers DEPENDS fuzz_plf)
