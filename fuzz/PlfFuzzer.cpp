@@ -2,14 +2,13 @@
 // crash, leak or hang — and whatever parses round-trips: toPlf() parses back
 // to an equal tree and prints the same text again. A failure aborts so
 // libFuzzer records the input.
-#include <thirdeye/config/ParameterList.hpp>
-#include <thirdeye/core/Error.hpp>
-
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <string_view>
+#include <thirdeye/config/ParameterList.hpp>
+#include <thirdeye/core/Error.hpp>
 
 namespace {
 
@@ -27,11 +26,14 @@ void roundTrip(const te::ParameterList& pl) {
     } catch (const te::Error& e) {
         failure("toPlf() output does not parse", text, e.what());
     }
-    if (!(again == pl)) failure("toPlf() output parses to a different tree", text, again.toPlf());
-    if (again.toPlf() != text) failure("toPlf() is not stable", text, again.toPlf());
+    if (!(again == pl))
+        failure("toPlf() output parses to a different tree", text, again.toPlf());
+    if (again.toPlf() != text)
+        failure("toPlf() is not stable", text, again.toPlf());
     // Reading every key through the public API must not throw anything but te::Error.
     for (const auto& key : pl.keys()) {
-        if (!pl.has(key)) failure("keys() lists a missing key", key, text);
+        if (!pl.has(key))
+            failure("keys() lists a missing key", key, text);
         (void)pl.locationOf(key);
         try {
             (void)pl.get<std::vector<std::string>>(key);

@@ -3,3 +3,10 @@ te_add_test(te_config_tests
           SyntaxErrorTest.cpp GetErrorTest.cpp SchemaTest.cpp LoadConfigurationTest.cpp
   LIBS thirdeye::config
   LABELS unit)
+
+# `thirdeye config` end to end: runs the built CLI.
+if(TARGET thirdeye)
+  te_add_test(te_config_cli_tests SOURCES ConfigCommandTest.cpp LIBS thirdeye::app LABELS unit)
+  add_dependencies(te_config_cli_tests thirdeye)
+  target_compile_definitions(te_config_cli_tests PRIVATE THIRDEYE_CLI="$<TARGET_FILE:thirdeye>")
+endif()
