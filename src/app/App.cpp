@@ -104,9 +104,6 @@ void App::setup() {
     m_tracking = m_stats.stage("tracking");
     m_upload = m_stats.stage("upload");
     m_renderStage = m_stats.stage("render");
-    m_readback = m_stats.stage("readback");
-    m_outputStage = m_stats.stage("output");
-    m_present = m_stats.stage("present");
 
     m_context = createGlContext(m_options.context);
     m_context->setCallbacks({
@@ -158,6 +155,13 @@ void App::setup() {
         }
     }
     openOutputs();
+    // Optional stages appear in the table only when they run.
+    if (!m_sinks.empty()) {
+        m_readback = m_stats.stage("readback");
+        m_outputStage = m_stats.stage("output");
+    }
+    if (m_context->isWindow())
+        m_present = m_stats.stage("present");
     setFpsLimit(m_options.fpsLimit);
     m_setUp = true;
     m_startTime = nowSeconds();
@@ -259,10 +263,16 @@ bool App::step() {
     if (m_options.finishStages)
         gl::finish();
     m_stats.add(m_renderStage, std::max(0.0, (nowSeconds() - r0) * 1e3 - m_insideRender));
-    if (!m_render.shaderDirectory.empty() && now - m_titleTime > 0.5)
+    if (!m_render.shaderDirectory.empty() && now - m_reloadTime > 0.5) {
         m_background->reloadShaders();
+        m_reloadTime = now;
+    }
 
     if (!m_sinks.empty() || m_screenshot) {
+        if (m_sinks.empty()) { // a screenshot only: the stages appear now
+            m_readback = m_stats.stage("readback");
+            m_outputStage = m_stats.stage("output");
+        }
         {
             ScopedTimer t(m_stats, m_readback);
             m_target->read(m_output);

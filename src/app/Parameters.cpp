@@ -1,5 +1,6 @@
 #include <thirdeye/app/AppOptions.hpp>
 #include <thirdeye/app/Parameters.hpp>
+#include <thirdeye/effects/EffectsOptions.hpp>
 #include <thirdeye/input/InputOptions.hpp>
 #include <thirdeye/render/RenderOptions.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
@@ -16,6 +17,7 @@ Schema frameworkSchema() {
     declareInputParameters(s);
     declareRenderParameters(s);
     declareTrackerParameters(s);
+    declareEffectsParameters(s);
     return s;
 }
 

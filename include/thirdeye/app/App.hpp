@@ -202,7 +202,8 @@ private:
     std::optional<std::filesystem::path> m_screenshot;
     int m_screenshotCount = 0;
     std::int64_t m_framesRendered = 0;
-    double m_lastStep = 0, m_fps = 0, m_minInterval = 0, m_titleTime = 0, m_startTime = 0;
+    double m_lastStep = 0, m_fps = 0, m_minInterval = 0, m_titleTime = 0, m_startTime = 0,
+           m_reloadTime = 0;
 };
 
 /// The usual main(): parses `[config.plf...] [--set k=v]... [--frames N]

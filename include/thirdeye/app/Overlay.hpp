@@ -38,8 +38,8 @@ public:
     void line(cv::Point2f a, cv::Point2f b, cv::Scalar color = {255, 0, 0}, int thickness = 2);
     /// The marker's quadrilateral, with a dot on its first (top-left) corner.
     void markerOutline(const MarkerInfo& marker, cv::Scalar color = {0, 255, 0}, int thickness = 2);
-    /// The marker's x (red), y (green) and z (blue) axes, `length` in
-    /// pattern-width units (0: half the pattern width, needs `markerSize`).
+    /// The marker's x (red), y (green) and z (blue) axes, `length` long in
+    /// pose units (tracker.patternwidth units); needs the camera.
     void axes(const MarkerInfo& marker, double length, int thickness = 2);
 
     cv::Mat& image() { return m_image; }
