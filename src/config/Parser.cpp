@@ -24,6 +24,10 @@ public:
     Value valueOnly() {
         if (m_tok.kind == TokenKind::End)
             fail("missing value", m_tok.begin);
+        if (m_tok.kind == TokenKind::LBrace)
+            fail("a group cannot be given here; set its keys one by one (e.g. --set "
+                 "input.size.width=640)",
+                 m_tok.begin);
         Value v = value(0);
         if (m_tok.kind != TokenKind::End)
             fail(std::string("unexpected ") + describe(m_tok.kind) + " after the value" +

@@ -79,6 +79,12 @@ TEST(LoadConfiguration, OverrideWithBadValueSyntax) {
     EXPECT_EQ(errorOf({}, {"input.mode="}), "--set input.mode=: missing value\n"
                                             "    input.mode=\n"
                                             "               ^");
+    EXPECT_EQ(
+        errorOf({}, {"input={ mode = video; }"}),
+        "--set input={ mode = video; }: a group cannot be given here; set its keys one by one "
+        "(e.g. --set input.size.width=640)\n"
+        "    input={ mode = video; }\n"
+        "          ^");
     EXPECT_EQ(errorOf({}, {"in put=1"}).substr(0, 48),
               "--set in put=1: invalid parameter path 'in put' ");
 }
