@@ -63,6 +63,7 @@ void ShadowMap::setOptions(const ShadowOptions& options) {
 
 void ShadowMap::setLight(const ShadowLight& light, const Bounds& casters) {
     m_light = light;
+    m_casters = casters;
     const glm::vec3 c = casters.empty() ? glm::vec3(0.0f) : casters.center();
     const float r = std::max(0.5f * glm::length(casters.size()), 1e-4f);
     const float n = static_cast<float>(m_options.mapSize);

@@ -91,8 +91,8 @@ TEST_F(RefractionTest, AtIndexOneTheObjectIsInvisible) {
             EXPECT_LE(same.max, 2) << "mean " << same.mean;
         } else {
             // Through the environment cube: resampled twice, so not bit-exact.
-            EXPECT_LE(same.mean, 2.0) << "max " << same.max;
-            EXPECT_LE(same.over12, 0.01) << "mean " << same.mean;
+            EXPECT_LE(same.mean, 1.0) << "max " << same.max;
+            EXPECT_LE(same.max, 8) << "mean " << same.mean;
         }
         // The same object with glass's index is plainly visible: the test can fail.
         o.index = 0.67f;

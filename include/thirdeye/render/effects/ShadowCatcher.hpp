@@ -9,7 +9,10 @@
 // (y), centred on its origin: shadow.catcher.size and .offset, or a tracked
 // board's extent (shadow.catcher.fromboard). Draw it after the camera image
 // and before or after the virtual objects (the depth test keeps it behind
-// them); it does not write depth.
+// them); it does not write depth. Only the part of the plane where the
+// casters' shadow can fall is rasterised (their bounds projected along the
+// light, widened by the filter's reach): a full-screen catcher would cost
+// every pixel its shadow lookups.
 //
 //   te::ShadowCatcher catcher;
 //   catcher.draw(shadows, P, marker.modelMatrix, glm::mat4(1), {0.5f, 0.4f},
@@ -40,6 +43,11 @@ public:
     }
     /// The plane's transform from shadow.catcher.offset.
     static glm::mat4 planeTransform(const ShadowOptions& options);
+    /// The rectangle of the plane (its own x, y; centred size) that can
+    /// receive shadows: the catcher clipped to the casters' footprint.
+    /// Empty (zero size) when no shadow can fall on it.
+    static void footprint(const ShadowMap& shadows, const glm::mat4& planeToWorld, glm::vec2 size,
+                          glm::vec2& centre, glm::vec2& clipped);
 
     void reloadShaders() { m_program.reloadIfChanged(); }
 

@@ -62,6 +62,8 @@ public:
     /// Points the light and fits its frustum around `casters` (world).
     void setLight(const ShadowLight& light, const Bounds& casters);
     const ShadowLight& light() const { return m_light; }
+    /// The casters' bounds the frustum was last fitted around (world).
+    const Bounds& casters() const { return m_casters; }
 
     /// Starts the depth pass (see above).
     void begin();
@@ -98,6 +100,7 @@ private:
 
     ShadowOptions m_options;
     ShadowLight m_light;
+    Bounds m_casters;
     Shader m_depth;
     std::unique_ptr<Framebuffer> m_target;
     std::vector<glm::vec2> m_disk;
