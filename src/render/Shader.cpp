@@ -2,7 +2,7 @@
 
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
-#include <regex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thirdeye/core/Error.hpp>
@@ -50,6 +50,100 @@ std::string readFile(const std::filesystem::path& p) {
     return ss.str();
 }
 
+// Small hand-written matchers (std::regex trips GCC 12's -Wmaybe-uninitialized
+// under sanitizers, and these run on every shader line).
+struct Cursor {
+    std::string_view s;
+    std::size_t i = 0;
+    void spaces() {
+        while (i < s.size() && (s[i] == ' ' || s[i] == '\t'))
+            ++i;
+    }
+    bool literal(std::string_view t) {
+        if (s.substr(i, t.size()) != t)
+            return false;
+        i += t.size();
+        return true;
+    }
+    bool number(int& out) {
+        const std::size_t start = i;
+        long v = 0;
+        while (i < s.size() && s[i] >= '0' && s[i] <= '9' && i - start < 9)
+            v = v * 10 + (s[i++] - '0');
+        out = static_cast<int>(v);
+        return i > start;
+    }
+    std::string_view rest() const { return s.substr(i); }
+};
+
+// `#include "name"` (spaces allowed around the #) -> name.
+std::optional<std::string> includeName(std::string_view line) {
+    Cursor c{line};
+    c.spaces();
+    if (!c.literal("#"))
+        return std::nullopt;
+    c.spaces();
+    if (!c.literal("include"))
+        return std::nullopt;
+    c.spaces();
+    if (!c.literal("\""))
+        return std::nullopt;
+    const std::size_t end = line.find('"', c.i);
+    if (end == std::string_view::npos || end == c.i)
+        return std::nullopt;
+    std::string name(line.substr(c.i, end - c.i));
+    c.i = end + 1;
+    c.spaces();
+    return c.i == line.size() ? std::optional<std::string>(name) : std::nullopt;
+}
+
+bool isVersionLine(std::string_view line) {
+    Cursor c{line};
+    c.spaces();
+    if (!c.literal("#"))
+        return false;
+    c.spaces();
+    if (!c.literal("version"))
+        return false;
+    return c.i == line.size() || line[c.i] == ' ' || line[c.i] == '\t';
+}
+
+// One driver log line -> source line, column (may be empty) and message:
+// Mesa "0:7(12): error: ...", ANGLE/Adreno "ERROR: 0:7: ...", NVIDIA "0(7) : error ...".
+bool parseLogLine(std::string_view line, int& lineNo, std::string& column, std::string& text) {
+    Cursor c{line};
+    c.spaces();
+    if (!c.literal("ERROR:"))
+        c.literal("WARNING:");
+    c.spaces();
+    int file = 0;
+    if (!c.number(file))
+        return false;
+    if (c.literal(":")) {
+        if (!c.number(lineNo))
+            return false;
+        if (c.literal("(")) { // Mesa
+            int col = 0;
+            if (!c.number(col) || !c.literal(")"))
+                return false;
+            column = std::to_string(col);
+        }
+        if (!c.literal(":"))
+            return false;
+    } else if (c.literal("(")) { // NVIDIA
+        if (!c.number(lineNo) || !c.literal(")"))
+            return false;
+        c.spaces();
+        if (!c.literal(":"))
+            return false;
+    } else {
+        return false;
+    }
+    c.spaces();
+    text = std::string(c.rest());
+    return true;
+}
+
 std::string embeddedList() {
     std::string s;
     for (auto n : embeddedShaderNames())
@@ -84,8 +178,6 @@ using WatchList = std::vector<std::pair<std::filesystem::path, std::filesystem::
 void expandInto(Expanded& out, const std::string& name, const std::string& text,
                 const std::filesystem::path& dir, std::set<std::string>& included, WatchList* watch,
                 int depth) {
-    static const std::regex includeRe(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
-    static const std::regex versionRe(R"(^\s*#\s*version\b)");
     std::istringstream in(text);
     std::string line;
     int number = 0;
@@ -93,13 +185,12 @@ void expandInto(Expanded& out, const std::string& name, const std::string& text,
         ++number;
         if (!line.empty() && line.back() == '\r')
             line.pop_back();
-        std::smatch m;
-        if (std::regex_search(line, versionRe))
+        if (isVersionLine(line))
             throw Error("shader '" + name + "':" + std::to_string(number) +
                         ": remove the #version line; ThirdEye adds the version for each target "
                         "(\"#version 330 core\" on the desktop, \"#version 300 es\" for WebGL2)");
-        if (std::regex_match(line, m, includeRe)) {
-            const std::string inc = m[1].str();
+        if (const auto includeLine = includeName(line)) {
+            const std::string inc = *includeLine;
             if (depth > 16)
                 throw Error("shader '" + name + "':" + std::to_string(number) +
                             ": includes nested too deeply (a cycle?)");
@@ -167,29 +258,16 @@ std::string infoLog(GLuint object, bool program) {
 // Rewrites a driver's compile log with file names, source lines and quotes.
 std::string formatLog(const std::string& log, const Expanded& src) {
     // Mesa "0:7(12): error: ...", ANGLE/Adreno "ERROR: 0:7: ...", NVIDIA "0(7) : error ...".
-    static const std::regex mesa(R"(^\s*(?:ERROR:\s*)?\d+:(\d+)\((\d+)\):\s*(.*)$)");
-    static const std::regex angle(R"(^\s*(?:ERROR:|WARNING:)?\s*\d+:(\d+):\s*(.*)$)");
-    static const std::regex nvidia(R"(^\s*\d+\((\d+)\)\s*:\s*(.*)$)");
     std::ostringstream os;
     std::istringstream in(log);
     std::string line;
     while (std::getline(in, line)) {
         if (line.empty())
             continue;
-        std::smatch m;
         int lineNo = -1;
         std::string column, text;
-        if (std::regex_match(line, m, mesa)) {
-            lineNo = std::stoi(m[1].str());
-            column = m[2].str();
-            text = m[3].str();
-        } else if (std::regex_match(line, m, nvidia)) {
-            lineNo = std::stoi(m[1].str());
-            text = m[2].str();
-        } else if (std::regex_match(line, m, angle)) {
-            lineNo = std::stoi(m[1].str());
-            text = m[2].str();
-        }
+        if (!parseLogLine(line, lineNo, column, text))
+            lineNo = -1;
         if (lineNo >= 1 && lineNo <= static_cast<int>(src.lines.size())) {
             const Origin& o = src.lines[static_cast<std::size_t>(lineNo - 1)];
             os << "  " << o.file << ":" << o.line << (column.empty() ? "" : ":" + column) << ": "
