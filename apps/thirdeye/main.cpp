@@ -2,9 +2,8 @@
 // Cmd<Name>.cpp files (see Command.hpp); this file only dispatches.
 #include "Command.hpp"
 
-#include <thirdeye/core/Error.hpp>
-
 #include <iostream>
+#include <thirdeye/core/Error.hpp>
 #include <vector>
 
 namespace te::cli {
@@ -30,7 +29,8 @@ int main(int argc, char** argv) {
     }
 
     for (const auto& cmd : commands) {
-        if (!cmd.app || !cmd.app->parsed()) continue;
+        if (!cmd.app || !cmd.app->parsed())
+            continue;
         try {
             return cmd.run();
         } catch (const te::Error& e) {

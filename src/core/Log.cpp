@@ -1,8 +1,7 @@
-#include <thirdeye/core/Log.hpp>
-
 #include <atomic>
 #include <iostream>
 #include <mutex>
+#include <thirdeye/core/Log.hpp>
 
 namespace te {
 namespace {
@@ -21,10 +20,14 @@ std::atomic<int> g_level{static_cast<int>(LogLevel::Info)};
 
 const char* toString(LogLevel level) {
     switch (level) {
-    case LogLevel::Debug: return "debug";
-    case LogLevel::Info: return "info";
-    case LogLevel::Warning: return "warning";
-    case LogLevel::Error: return "error";
+    case LogLevel::Debug:
+        return "debug";
+    case LogLevel::Info:
+        return "info";
+    case LogLevel::Warning:
+        return "warning";
+    case LogLevel::Error:
+        return "error";
     }
     return "?";
 }
@@ -36,11 +39,16 @@ LogSink setLogSink(LogSink sink) {
     return previous;
 }
 
-void setLogLevel(LogLevel level) { g_level = static_cast<int>(level); }
-LogLevel logLevel() { return static_cast<LogLevel>(g_level.load()); }
+void setLogLevel(LogLevel level) {
+    g_level = static_cast<int>(level);
+}
+LogLevel logLevel() {
+    return static_cast<LogLevel>(g_level.load());
+}
 
 void log(LogLevel level, std::string_view message) {
-    if (static_cast<int>(level) < g_level.load()) return;
+    if (static_cast<int>(level) < g_level.load())
+        return;
     std::lock_guard lock(sinkMutex());
     if (sinkRef()) {
         sinkRef()(level, message);
@@ -75,7 +83,8 @@ std::vector<LogCapture::Entry> LogCapture::entries() const {
 bool LogCapture::contains(std::string_view needle, LogLevel level) const {
     std::lock_guard lock(m_state->mutex);
     for (const auto& e : m_state->entries)
-        if (e.level >= level && e.text.find(needle) != std::string::npos) return true;
+        if (e.level >= level && e.text.find(needle) != std::string::npos)
+            return true;
     return false;
 }
 

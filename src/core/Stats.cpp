@@ -1,9 +1,8 @@
-#include <thirdeye/core/Stats.hpp>
-
 #include <algorithm>
 #include <cassert>
 #include <cstdio>
 #include <numeric>
+#include <thirdeye/core/Stats.hpp>
 
 namespace te {
 
@@ -16,7 +15,8 @@ Stats::Stats(std::size_t capacity) : m_capacity(capacity == 0 ? 1 : capacity) {}
 
 Stats::StageId Stats::stage(std::string_view name) {
     for (std::size_t i = 0; i < m_stages.size(); ++i)
-        if (m_stages[i].name == name) return i;
+        if (m_stages[i].name == name)
+            return i;
     Stage s;
     s.name = std::string(name);
     s.ring.reserve(m_capacity);
@@ -37,7 +37,8 @@ void Stats::add(StageId id, double ms) {
 }
 
 double percentile(std::vector<double> v, double p) {
-    if (v.empty()) return 0.0;
+    if (v.empty())
+        return 0.0;
     std::sort(v.begin(), v.end());
     const double pos = std::clamp(p, 0.0, 100.0) / 100.0 * static_cast<double>(v.size() - 1);
     const auto lo = static_cast<std::size_t>(pos);

@@ -1,8 +1,7 @@
-#include <thirdeye/core/Error.hpp>
-#include <thirdeye/markers/Dictionary.hpp>
-
 #include <algorithm>
 #include <cctype>
+#include <thirdeye/core/Error.hpp>
+#include <thirdeye/markers/Dictionary.hpp>
 #include <utility>
 
 namespace te {
@@ -48,7 +47,8 @@ std::string upper(std::string s) {
 const std::vector<std::string>& arucoDictionaryNames() {
     static const std::vector<std::string> names = [] {
         std::vector<std::string> n;
-        for (const auto& [name, id] : table()) n.push_back(name);
+        for (const auto& [name, id] : table())
+            n.push_back(name);
         return n;
     }();
     return names;
@@ -57,9 +57,11 @@ const std::vector<std::string>& arucoDictionaryNames() {
 PREDEFINED_DICTIONARY_NAME arucoDictionaryId(const std::string& name) {
     const std::string key = upper(name);
     for (const auto& [n, id] : table())
-        if (upper(n) == key) return id;
+        if (upper(n) == key)
+            return id;
     std::string list;
-    for (const auto& n : arucoDictionaryNames()) list += (list.empty() ? "" : ", ") + n;
+    for (const auto& n : arucoDictionaryNames())
+        list += (list.empty() ? "" : ", ") + n;
     throw Error("unknown ArUco dictionary '" + name + "'; valid names: " + list);
 }
 

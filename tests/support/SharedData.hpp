@@ -6,9 +6,8 @@
 // into a failure.
 #pragma once
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
+#include <gtest/gtest.h>
 #include <optional>
 
 namespace te::test {
@@ -21,14 +20,15 @@ bool sharedDataRequired();
 
 /// Declares `std::filesystem::path var` = shared data dir / rel, or skips
 /// (fails when required) the current test.
-#define TE_REQUIRE_SHARED(var, rel)                                                           \
-    std::filesystem::path var;                                                                 \
-    do {                                                                                       \
-        auto te_dir_ = ::te::test::findSharedData();                                           \
-        if (!te_dir_ || !std::filesystem::exists(*te_dir_ / (rel))) {                          \
-            if (::te::test::sharedDataRequired())                                              \
-                FAIL() << "shared data '" << (rel) << "' missing and THIRDEYE_REQUIRE_SHARED_DATA=1"; \
-            GTEST_SKIP() << "shared data '" << (rel) << "' not found beside the project";     \
-        }                                                                                      \
-        var = *te_dir_ / (rel);                                                                \
+#define TE_REQUIRE_SHARED(var, rel)                                                                \
+    std::filesystem::path var;                                                                     \
+    do {                                                                                           \
+        auto te_dir_ = ::te::test::findSharedData();                                               \
+        if (!te_dir_ || !std::filesystem::exists(*te_dir_ / (rel))) {                              \
+            if (::te::test::sharedDataRequired())                                                  \
+                FAIL() << "shared data '" << (rel)                                                 \
+                       << "' missing and THIRDEYE_REQUIRE_SHARED_DATA=1";                          \
+            GTEST_SKIP() << "shared data '" << (rel) << "' not found beside the project";          \
+        }                                                                                          \
+        var = *te_dir_ / (rel);                                                                    \
     } while (0)

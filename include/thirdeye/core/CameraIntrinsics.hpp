@@ -10,7 +10,7 @@
 namespace te {
 
 struct CameraIntrinsics {
-    cv::Matx33d K = cv::Matx33d::eye(); // fx 0 cx / 0 fy cy / 0 0 1, pixels
+    cv::Matx33d K = cv::Matx33d::eye();                // fx 0 cx / 0 fy cy / 0 0 1, pixels
     cv::Mat distortion = cv::Mat::zeros(1, 5, CV_64F); // k1 k2 p1 p2 [k3 [k4 k5 k6]], CV_64F row
     cv::Size imageSize;                                // the size K is valid for
 

@@ -27,10 +27,18 @@ void setLogLevel(LogLevel level);
 LogLevel logLevel();
 
 void log(LogLevel level, std::string_view message);
-inline void logDebug(std::string_view m) { log(LogLevel::Debug, m); }
-inline void logInfo(std::string_view m) { log(LogLevel::Info, m); }
-inline void logWarning(std::string_view m) { log(LogLevel::Warning, m); }
-inline void logError(std::string_view m) { log(LogLevel::Error, m); }
+inline void logDebug(std::string_view m) {
+    log(LogLevel::Debug, m);
+}
+inline void logInfo(std::string_view m) {
+    log(LogLevel::Info, m);
+}
+inline void logWarning(std::string_view m) {
+    log(LogLevel::Warning, m);
+}
+inline void logError(std::string_view m) {
+    log(LogLevel::Error, m);
+}
 
 const char* toString(LogLevel level);
 

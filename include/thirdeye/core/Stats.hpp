@@ -37,7 +37,7 @@ public:
 
     struct Summary {
         std::string name;
-        std::size_t count = 0; // samples recorded in total
+        std::size_t count = 0;                                  // samples recorded in total
         double median = 0, p95 = 0, mean = 0, min = 0, max = 0; // ms, over the kept samples
     };
     std::vector<Summary> summary() const;

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <opencv2/aruco.hpp>
-
 #include <string>
 #include <vector>
 

@@ -1,9 +1,8 @@
 // An outside project using the installed ThirdEye package.
+#include <iostream>
 #include <thirdeye/app/Parameters.hpp>
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/core/Stats.hpp>
-
-#include <iostream>
 
 int main() {
     te::ParameterList pl = te::ParameterList::fromString("screen = { width = 1280; }", "consumer");

@@ -1,6 +1,5 @@
-#include <thirdeye/core/Log.hpp>
-
 #include <gtest/gtest.h>
+#include <thirdeye/core/Log.hpp>
 
 TEST(Log, CaptureSeesWarningsAndRestoresSink) {
     {

@@ -1,13 +1,12 @@
-#include <thirdeye/core/Stats.hpp>
-
 #include <gtest/gtest.h>
-
+#include <thirdeye/core/Stats.hpp>
 #include <thread>
 
 TEST(Stats, MedianAndP95OverSamples) {
     te::Stats stats;
     auto id = stats.stage("tracking");
-    for (int i = 1; i <= 100; ++i) stats.add(id, i);
+    for (int i = 1; i <= 100; ++i)
+        stats.add(id, i);
     auto s = stats.summary();
     ASSERT_EQ(s.size(), 1u);
     EXPECT_EQ(s[0].name, "tracking");
@@ -23,7 +22,8 @@ TEST(Stats, StagesKeepOrderAndRingDropsOldSamples) {
     auto a = stats.stage("input");
     auto b = stats.stage("render");
     EXPECT_EQ(stats.stage("input"), a);
-    for (int i = 0; i < 10; ++i) stats.add(a, i < 6 ? 1000.0 : 1.0);
+    for (int i = 0; i < 10; ++i)
+        stats.add(a, i < 6 ? 1000.0 : 1.0);
     stats.add(b, 2.0);
     auto s = stats.summary();
     ASSERT_EQ(s.size(), 2u);
@@ -44,4 +44,6 @@ TEST(Stats, ScopedTimerMeasuresElapsedTime) {
     EXPECT_GE(stats.summary()[0].median, 19.0);
 }
 
-TEST(Stats, PercentileOfEmptyIsZero) { EXPECT_EQ(te::percentile({}, 50), 0.0); }
+TEST(Stats, PercentileOfEmptyIsZero) {
+    EXPECT_EQ(te::percentile({}, 50), 0.0);
+}
