@@ -93,8 +93,10 @@ MarkerTracker::MarkerTracker(const TrackerOptions& options, CameraModel camera,
                         (options.backend == TrackerBackend::Aruco ? options.aruco.dictionary
                                                                   : options.apriltag.family) +
                         " (ids 0.." + std::to_string(m_detector->idCount() - 1) + ")");
-    updateCamera(m_baseCamera.imageSize().width > 0 ? m_baseCamera.imageSize()
-                                                    : cv::Size(640, 480));
+    // A model without a size (a calibration file without image_width/height)
+    // gets one from the first frame.
+    if (m_baseCamera.imageSize().width > 0)
+        updateCamera(m_baseCamera.imageSize());
 }
 
 void MarkerTracker::reset() {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
+#include <thirdeye/core/Log.hpp>
 #include <thirdeye/tracking/Tracker.hpp>
 
 namespace te {
@@ -49,6 +50,21 @@ TEST(PhotoTest, SingleMarkersGiveExactlyTheSixIds) {
             EXPECT_GT(m.tvec[2], 0) << m.id;
         }
     }
+}
+
+TEST(PhotoTest, CalibrationWithoutSizeIsAssumedAtTheFrameSizeOnce) {
+    TE_REQUIRE_SHARED(path, "photos/singlemarkersoriginal.jpg");
+    TE_REQUIRE_SHARED(calib, "calibration/opencv_tutorial_camera.yml");
+    LogCapture log;
+    auto t = makeTracker(test::optionsWith(), CameraModel::fromFile(calib));
+    EXPECT_EQ(t->findMarkers(load(path)).size(), 6u);
+    EXPECT_EQ(t->findMarkers(load(path)).size(), 6u);
+    int warnings = 0;
+    for (const auto& e : log.entries())
+        warnings += e.text.find("has no image_width/image_height") != std::string::npos ? 1 : 0;
+    EXPECT_EQ(warnings, 1);
+    EXPECT_TRUE(log.contains("frame size 640x480"));
+    EXPECT_NEAR(t->camera().intrinsics().fx(), 628.158, 1e-3);
 }
 
 TEST(PhotoTest, IdsOptionRestrictsReportedMarkers) {
