@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <system_error>
 #include <thirdeye/calib/CalibrationJob.hpp>
 #include <thirdeye/calib/CameraFile.hpp>
 #include <thirdeye/calib/ImageList.hpp>
@@ -43,10 +44,19 @@ void collectImages(const CalibrationJob& job, Calibrator& cal) {
 }
 
 void collectVideo(const CalibrationJob& job, Calibrator& cal) {
-    cv::VideoCapture cap(job.input.video);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(job.input.video, ec))
+        throw Error("video '" + job.input.video + "': no such file");
+    // FFmpeg reads nearly every file; OpenCV's own reader covers MJPEG AVI
+    // without it. (Letting OpenCV try every backend also asks gphoto2 to
+    // look for cameras, slowly and leaking memory.)
+    cv::VideoCapture cap;
+    for (int api : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG})
+        if (cap.open(job.input.video, api))
+            break;
     if (!cap.isOpened())
         throw Error("video '" + job.input.video +
-                    "': cannot be opened (missing file or a format OpenCV cannot read)");
+                    "': cannot be opened (not a video format OpenCV can read)");
     const int frames = static_cast<int>(cap.get(cv::CAP_PROP_FRAME_COUNT));
     const int step =
         job.input.frameStep > 0 ? job.input.frameStep : std::max(1, frames > 0 ? frames / 300 : 10);
@@ -184,7 +194,6 @@ CalibrationResult runCalibration(const CalibrationJob& job) {
         throw Error("coverage image '" + coveragePath.string() + "': PNG encoding failed");
     out.add(coveragePath, std::string(png.begin(), png.end()));
     out.commit();
-    logInfo("calibrate: wrote " + job.output.string() + " and " + coveragePath.string());
     return result;
 }
 

@@ -441,10 +441,12 @@ CalibrationResult Calibrator::calibrate() const {
         throw Error("none of the " + std::to_string(total) +
                     " views can be used: " + rejectionSummary(m.views));
     }
+    const std::string rejected = rejectionSummary(m.views);
     if (static_cast<int>(m.detections.size()) < m.o.minViews)
         throw Error("only " + std::to_string(m.detections.size()) + " of " + std::to_string(total) +
                     " views can be used, but calibration needs at least " +
-                    std::to_string(m.o.minViews) + " (--min-views): " + rejectionSummary(m.views) +
+                    std::to_string(m.o.minViews) + " (--min-views)" +
+                    (rejected.empty() ? std::string() : "; rejected: " + rejected) +
                     ". Add views with the whole board visible from different angles and places");
 
     CalibrationResult result;

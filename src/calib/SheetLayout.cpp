@@ -295,7 +295,6 @@ SheetLayout layoutMarkerSheet(const SheetOptions& o) {
     const double labelH = o.labels ? 1.6 * o.labelSize : 0;
 
     const double side = o.markerSide;
-    const double cell = side / n;
     const double drawn = side * k;
     const double quiet = qMm + qBits * side;
     const double boxW = drawn + 2 * quiet;
@@ -366,7 +365,6 @@ SheetLayout layoutMarkerSheet(const SheetOptions& o) {
         addFooter(page, paper, o.margin, o.labelSize, what.str(), measure, pageNo);
         out.pages.push_back(std::move(page));
     }
-    (void)cell;
 
     std::ostringstream sum;
     sum << o.ids.size() << (o.ids.size() == 1 ? " marker" : " markers") << " of " << fam.name()

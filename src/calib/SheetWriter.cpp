@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <dlfcn.h>
 #include <locale>
 #include <memory>
 #include <opencv2/imgproc.hpp>
@@ -186,6 +187,15 @@ SheetFormat sheetFormat(const std::filesystem::path& path) {
         return SheetFormat::Png;
     throw Error("output '" + path.string() +
                 "': unknown sheet format; end the file name in .pdf, .svg or .png");
+}
+
+void releaseSheetWriterCaches() {
+    cairo_debug_reset_static_data();
+    // cairo's labels load fontconfig, which keeps its configuration until
+    // FcFini(). ThirdEye does not link fontconfig itself, so it is looked up
+    // in the process; absent, there is nothing to free.
+    if (void* fini = dlsym(RTLD_DEFAULT, "FcFini"))
+        reinterpret_cast<void (*)()>(fini)();
 }
 
 std::filesystem::path boardDefinitionPath(const std::filesystem::path& sheet) {

@@ -41,6 +41,11 @@ std::vector<std::filesystem::path> writeSheet(const SheetLayout& layout,
 /// Page `page` rasterised at `dpi`: white paper, 8-bit BGR.
 cv::Mat renderSheetPage(const SheetLayout& layout, std::size_t page, double dpi);
 
+/// Frees the process-wide caches that cairo and fontconfig keep after the
+/// first sheet (fonts, configuration), so that leak checkers see a clean
+/// exit. Call it at the end of a program, when no thread draws any more.
+void releaseSheetWriterCaches();
+
 /// "board.pdf" -> "board.plf".
 std::filesystem::path boardDefinitionPath(const std::filesystem::path& sheet);
 

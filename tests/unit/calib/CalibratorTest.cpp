@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <opencv2/core/persistence.hpp>
@@ -322,7 +323,15 @@ TEST(CalibrateErrors, FewerViewsThanNeeded) {
     job.input.images = {(dir / "left01.jpg").string(), (dir / "left02.jpg").string()};
     const std::string msg = errorOf([&] { te::runCalibration(job); });
     EXPECT_THAT(msg, HasSubstr("only 2 of 2 views can be used, but calibration needs at least 3 "
-                               "(--min-views)"));
+                               "(--min-views). Add views"));
+    // With a rejected view the message says which and why.
+    cv::imwrite((out / "grey.png").string(), cv::Mat(480, 640, CV_8UC1, cv::Scalar(128)));
+    job.input.images.push_back((out / "grey.png").string());
+    EXPECT_THAT(errorOf([&] { te::runCalibration(job); }),
+                HasSubstr("only 2 of 3 views can be used, but calibration needs at least 3 "
+                          "(--min-views); rejected: 1 pattern not found (grey.png: chessboard 9x6 "
+                          "not found)"));
+    std::filesystem::remove(out / "grey.png");
     EXPECT_FALSE(std::filesystem::exists(job.output));
     EXPECT_FALSE(std::filesystem::exists(out / "camera.coverage.png"));
 }
@@ -340,8 +349,12 @@ TEST(CalibrateErrors, BadOutputAndOptions) {
     job.input.images.clear();
     EXPECT_THAT(errorOf([&] { te::runCalibration(job); }), HasSubstr("no images found"));
     job.input.video = (out / "missing.mp4").string();
+    EXPECT_THAT(errorOf([&] { te::runCalibration(job); }), HasSubstr("missing.mp4': no such file"));
+    std::ofstream((out / "junk.mp4").string()) << "not a video";
+    job.input.video = (out / "junk.mp4").string();
     EXPECT_THAT(errorOf([&] { te::runCalibration(job); }),
-                HasSubstr("missing.mp4': cannot be opened"));
+                HasSubstr("junk.mp4': cannot be opened (not a video format OpenCV can read)"));
+    std::filesystem::remove(out / "junk.mp4");
 
     te::CalibratorOptions o;
     o.pattern.type = te::PatternType::Charuco;

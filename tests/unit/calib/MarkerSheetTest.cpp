@@ -93,6 +93,14 @@ std::map<int, Found> detectAprilTag(const cv::Mat& bgr, apriltag_family_t* famil
     return out;
 }
 
+// cairo and fontconfig keep caches for the process; free them at the end so
+// LeakSanitizer sees a clean exit (the CLI does the same).
+class SheetWriterCleanup : public ::testing::Environment {
+public:
+    void TearDown() override { te::releaseSheetWriterCaches(); }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new SheetWriterCleanup);
+
 } // namespace
 
 // Every marker of a two-page sheet is found on its page, with the requested
