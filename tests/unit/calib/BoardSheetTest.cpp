@@ -15,6 +15,9 @@
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/markers/Board.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
+#ifdef TE_HAVE_TRACKING
+#include <thirdeye/tracking/TrackerOptions.hpp>
+#endif
 
 using te::test::ScratchDir;
 using ::testing::HasSubstr;
@@ -250,6 +253,29 @@ TEST(BoardSheetErrors, WrongDictionaryKindAndSizes) {
     EXPECT_THAT(errorOf([&] { te::layoutBoardSheet(o); }),
                 HasSubstr("must be smaller than its square (20.0 mm, --square)"));
 }
+
+#ifdef TE_HAVE_TRACKING
+// The .plf is a valid tracker configuration: the tracker's own schema
+// accepts every key and its options carry the printed board.
+TEST(BoardSheet, PlfIsReadByTheTrackerOptions) {
+    ScratchDir out;
+    te::BoardSheetOptions o;
+    o.kind = te::SheetBoardKind::Charuco;
+    o.squareSide = 30;
+    o.markerSide = 15;
+    const auto files = te::writeSheet(te::layoutBoardSheet(o), out / "charuco.svg");
+    te::Schema schema;
+    te::declareTrackerParameters(schema);
+    const te::ParameterList pl = te::loadConfiguration(schema, {files.back()}, {});
+    const te::TrackerOptions t = te::trackerOptions(pl);
+    EXPECT_DOUBLE_EQ(t.patternWidth, 0.015);
+    EXPECT_EQ(t.board.type, te::BoardType::Charuco);
+    EXPECT_EQ(t.board.columns, 5);
+    EXPECT_EQ(t.board.rows, 7);
+    EXPECT_DOUBLE_EQ(t.board.squareSize, 0.03);
+    EXPECT_DOUBLE_EQ(t.board.markerSize, 0.015);
+}
+#endif
 
 TEST(BoardSheet, PlfTextHasTheDocumentedKeys) {
     te::BoardDefinition d;
