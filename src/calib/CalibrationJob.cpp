@@ -64,6 +64,7 @@ void collectVideo(const CalibrationJob& job, Calibrator& cal) {
             "': " + (frames > 0 ? std::to_string(frames) + " frames, " : std::string()) +
             "examining every " + std::to_string(step) + (step == 1 ? "st" : "th") + " frame");
     cv::Mat frame;
+    int examined = 0;
     for (int index = 0;; ++index) {
         if (index % step != 0) {
             if (!cap.grab())
@@ -80,6 +81,10 @@ void collectVideo(const CalibrationJob& job, Calibrator& cal) {
                     viewLine(v) + " (" + std::to_string(cal.acceptedViews()) + " views)");
         else
             logDebug("calibrate: " + name + ": " + viewLine(v));
+        if (++examined % 50 == 0 && !v.used()) // a sign of life between accepted views
+            logInfo("calibrate: " + name + (frames > 0 ? "/" + std::to_string(frames) : "") + ": " +
+                    std::to_string(examined) + " frames examined, " +
+                    std::to_string(cal.acceptedViews()) + " views so far");
         if (cal.acceptedViews() >= job.input.maxViews) {
             logInfo("calibrate: " + std::to_string(job.input.maxViews) +
                     " views accepted (--max-views); stopping");
