@@ -193,7 +193,7 @@ int main(int argc, char** argv) {
     cv::setNumThreads(threads);
     const cv::Size size(1920, 1080);
     std::printf("tracking speed, 1920x1080 GRAY frames, OpenCV threads %d, %d repeat(s); "
-                "detection + pose per frame; cpu = this thread's CPU time, wall = elapsed\n",
+                "detection + pose per frame; cpu = the process CPU time, wall = elapsed\n",
                 threads, repeats);
 
     const Sequence sweep =

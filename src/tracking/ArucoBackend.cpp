@@ -1,11 +1,108 @@
 #include "ArucoBackend.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
 
 namespace te {
+
+namespace {
+
+// Bilinear grey value at (x, y); the caller keeps (x, y) inside the image.
+float sample(const cv::Mat& g, float x, float y) {
+    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+    const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
+    const uchar* r0 = g.ptr<uchar>(y0);
+    const uchar* r1 = g.ptr<uchar>(std::min(y0 + 1, g.rows - 1));
+    const int x1 = std::min(x0 + 1, g.cols - 1);
+    return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x1]);
+}
+
+} // namespace
+
+void refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& c, double range) {
+    if (c.size() != 4)
+        return;
+    const cv::Point2f centre = (c[0] + c[1] + c[2] + c[3]) * 0.25f;
+    const float r = static_cast<float>(range), step = 1.0f;
+    const float lo = 1.0f, hiX = static_cast<float>(gray.cols) - 2.0f,
+                hiY = static_cast<float>(gray.rows) - 2.0f;
+    std::array<cv::Vec4f, 4> lines;
+    std::vector<cv::Point2f> pts;
+    std::vector<float> profile;
+    for (int k = 0; k < 4; ++k) {
+        const cv::Point2f a = c[static_cast<std::size_t>(k)],
+                          b = c[static_cast<std::size_t>((k + 1) % 4)];
+        const cv::Point2f d = b - a;
+        const float len = std::sqrt(d.dot(d));
+        if (len < 8)
+            return;
+        const cv::Point2f u = d * (1.0f / len);
+        cv::Point2f n(u.y, -u.x); // outward: away from the centre
+        if (n.dot((a + b) * 0.5f - centre) < 0)
+            n = -n;
+        const int m = std::clamp(static_cast<int>(len / 6), 6, 20);
+        pts.clear();
+        for (int i = 0; i < m; ++i) {
+            // Away from the corners, where the other edge would interfere.
+            const float t = 0.15f + 0.7f * (static_cast<float>(i) + 0.5f) / static_cast<float>(m);
+            const cv::Point2f p = a + t * d;
+            const cv::Point2f e0 = p - r * n, e1 = p + r * n;
+            if (std::min({e0.x, e1.x, e0.y, e1.y}) < lo || std::max(e0.x, e1.x) > hiX ||
+                std::max(e0.y, e1.y) > hiY)
+                continue;
+            // The strongest dark-to-bright step going outward: the black
+            // border's outer edge (the inner bits' edges step the other way).
+            profile.clear();
+            for (float s = -r; s <= r + 1e-3f; s += step)
+                profile.push_back(sample(gray, p.x + s * n.x, p.y + s * n.y));
+            int best = -1;
+            float bestD = 8.0f; // grey levels over 2 px: ignore flat noise
+            for (std::size_t j = 1; j + 1 < profile.size(); ++j) {
+                const float dj = profile[j + 1] - profile[j - 1];
+                if (dj > bestD) {
+                    bestD = dj;
+                    best = static_cast<int>(j);
+                }
+            }
+            if (best < 2 || best + 2 >= static_cast<int>(profile.size()))
+                continue;
+            // Sub-sample peak of the derivative (parabola through 3 values).
+            const float dm = profile[static_cast<std::size_t>(best)] -
+                             profile[static_cast<std::size_t>(best - 2)];
+            const float dp = profile[static_cast<std::size_t>(best + 2)] -
+                             profile[static_cast<std::size_t>(best)];
+            const float den = dm - 2 * bestD + dp;
+            float off = 0;
+            if (std::abs(den) > 1e-6f)
+                off = std::clamp(0.5f * (dm - dp) / den, -0.5f, 0.5f);
+            const float sPeak = -r + (static_cast<float>(best) + off) * step;
+            pts.push_back(p + sPeak * n);
+        }
+        if (pts.size() < 4)
+            return;
+        cv::fitLine(pts, lines[static_cast<std::size_t>(k)], cv::DIST_HUBER, 0, 0.01, 0.01);
+    }
+    // Corner k is where side k-1 (ending at it) meets side k (starting at it).
+    std::array<cv::Point2f, 4> out;
+    for (int k = 0; k < 4; ++k) {
+        const cv::Vec4f& l1 = lines[static_cast<std::size_t>((k + 3) % 4)];
+        const cv::Vec4f& l2 = lines[static_cast<std::size_t>(k)];
+        const float den = l1[0] * l2[1] - l1[1] * l2[0];
+        if (std::abs(den) < 1e-3f)
+            return; // parallel: keep the corners as they are
+        const float t = ((l2[2] - l1[2]) * l2[1] - (l2[3] - l1[3]) * l2[0]) / den;
+        out[static_cast<std::size_t>(k)] = cv::Point2f(l1[2] + t * l1[0], l1[3] + t * l1[1]);
+        if (cv::norm(out[static_cast<std::size_t>(k)] - c[static_cast<std::size_t>(k)]) >
+            3 * range + 2)
+            return; // implausible jump: keep the original corners
+    }
+    for (int k = 0; k < 4; ++k)
+        c[static_cast<std::size_t>(k)] = out[static_cast<std::size_t>(k)];
+}
 
 cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& o) {
     auto p = cv::aruco::DetectorParameters::create();
@@ -105,12 +202,17 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
     m_ids.clear();
     cv::aruco::detectMarkers(gray, m_dictionary, m_corners, m_ids, params);
     if (m_ownSubpix && params->useAruco3Detection) {
+        const int cells = m_dictionary->markerSize + 2 * std::max(1, m_options.borderBits);
         for (auto& c : m_corners) {
             double minEdge = 1e9;
             for (int k = 0; k < 4; ++k)
                 minEdge = std::min(minEdge, cv::norm(c[k] - c[(k + 1) % 4]));
-            // The window must stay inside the black border's neighbourhood
-            // on small markers (a border cell is side / (bits + 2)).
+            // ArUco3's corners come from a polygon fit in the downscaled
+            // image and can be several pixels off on large markers (seen: 7 px
+            // on a 220 px marker) — beyond cornerSubPix's reach (it then keeps
+            // the start point). Edge lines fitted at full resolution pull them
+            // in; cornerSubPix then polishes.
+            refineByEdges(gray, c, std::clamp(0.6 * minEdge / cells, 1.5, 10.0));
             const int w = std::clamp(static_cast<int>(minEdge / 10), 2,
                                      std::max(2, m_options.cornerRefinementWinSize));
             cv::cornerSubPix(gray, c, cv::Size(w, w), cv::Size(-1, -1), m_subpixCriteria);

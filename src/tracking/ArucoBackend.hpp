@@ -9,6 +9,12 @@
 
 namespace te {
 
+/// Moves the four corners of a marker (clockwise, TL first) onto the
+/// intersections of lines fitted to its black border's outer edges, each
+/// edge point found within `range` px of the current side. Keeps the corners
+/// when the fit is not possible or implausible.
+void refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& corners, double range);
+
 /// The DetectorParameters that `options` describe (also used by the bench).
 cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& options);
 

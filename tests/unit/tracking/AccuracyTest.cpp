@@ -101,10 +101,13 @@ void expectAccurate(const Errors& e, const char* what) {
         << what << ": median translation error / distance";
     EXPECT_LE(percentile(e.projection, 100), 0.5)
         << what << ": projection * modelMatrix vs corners, px";
+    // No outliers: a corner several pixels off is a visibly wrong pose.
+    EXPECT_LE(percentile(e.corner, 100), 1.0) << what << ": worst corner error, px";
     std::cout << what << ": found " << e.found << "/" << e.expected << ", corner median "
-              << percentile(e.corner, 50) << " px, rotation median " << percentile(e.rotation, 50)
-              << " deg, translation median " << 100 * percentile(e.translation, 50)
-              << " %, projection max " << percentile(e.projection, 100) << " px\n";
+              << percentile(e.corner, 50) << " px (worst " << percentile(e.corner, 100)
+              << "), rotation median " << percentile(e.rotation, 50) << " deg, translation median "
+              << 100 * percentile(e.translation, 50) << " %, projection max "
+              << percentile(e.projection, 100) << " px\n";
 }
 
 TEST(AccuracyTest, ArucoDefaultsOnSyntheticSweep) {
