@@ -245,18 +245,32 @@ void TuningPanel::draw(cv::Size targetSize, const Stats& stats, double fps) {
                                  ImGuiCond_FirstUseEver);
         ImGui::Begin(m_options.title.c_str());
         ImGui::Text("%.1f fps   (Tab hides this panel)", fps);
+        const std::string button = "Save to " + m_options.saveFile.string();
+        if (ImGui::Button(button.c_str()))
+            save();
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        m_saveButton = cv::Rect2d(a.x, a.y, b.x - a.x, b.y - a.y);
+        if (m_model.restartPending())
+            ImGui::TextWrapped("Groups marked 'applies at the next start' take effect when the "
+                               "program runs again with the saved file.");
+        if (!m_status.empty())
+            ImGui::TextWrapped("%s", m_status.c_str());
+        ImGui::Separator();
         if (ImGui::CollapsingHeader("timings (median ms, 95th percentile)",
                                     ImGuiTreeNodeFlags_DefaultOpen)) {
             for (const auto& s : stats.summary())
                 if (s.count > 0)
                     ImGui::Text("%-12s %7.2f  %7.2f", s.name.c_str(), s.median, s.p95);
         }
+        bool first = true;
         for (const auto& g : m_model.groups()) {
+            const ImGuiTreeNodeFlags open = first ? ImGuiTreeNodeFlags_DefaultOpen : 0;
+            first = false;
             bool restart = false;
             for (const auto& e : m_model.entries())
                 restart = restart || (e.group == g && e.restart);
             const std::string header = restart ? g + " (applies at the next start)" : g;
-            if (!ImGui::CollapsingHeader(header.c_str()))
+            if (!ImGui::CollapsingHeader(header.c_str(), open))
                 continue;
             ImGui::PushItemWidth(-170);
             for (const auto& e : m_model.entries())
@@ -264,17 +278,6 @@ void TuningPanel::draw(cv::Size targetSize, const Stats& stats, double fps) {
                     drawEntry(e);
             ImGui::PopItemWidth();
         }
-        ImGui::Separator();
-        const std::string button = "Save to " + m_options.saveFile.string();
-        if (ImGui::Button(button.c_str()))
-            save();
-        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-        m_saveButton = cv::Rect2d(a.x, a.y, b.x - a.x, b.y - a.y);
-        if (m_model.restartPending())
-            ImGui::TextWrapped("Changed values marked 'next start' take effect when the program "
-                               "runs again with the saved file.");
-        if (!m_status.empty())
-            ImGui::TextWrapped("%s", m_status.c_str());
         ImGui::End();
     }
     ImGui::Render();

@@ -5,3 +5,9 @@ te_add_test(te_effects_gl_tests
   LIBS te_gl_test_support thirdeye::effects thirdeye::ui thirdeye::render thirdeye::tracking
        thirdeye::platform opencv_imgproc
   LABELS gl)
+
+# The effects demos run through the registry (configs/*.plf, headless).
+te_add_test(te_effects_demo_tests
+  SOURCES DemoTest.cpp
+  LIBS te_demos te_gl_test_support thirdeye::app opencv_imgproc opencv_imgcodecs opencv_calib3d
+  LABELS gl)

@@ -132,6 +132,11 @@ TEST_F(ShadowTest, TheCatcherDarkensOnlyTheShadowAndLeavesEveryOtherPixel) {
             const cv::Mat withShadow = render(shadows, true);
             const cv::Mat object = differs(withCube, background);
             const cv::Mat expected = expectedShadow(light);
+            // Only the casters' footprint of the catcher is rasterised.
+            glm::vec2 centre, clipped;
+            ShadowCatcher::footprint(shadows, glm::mat4(1.0f), kCatcher, centre, clipped);
+            EXPECT_GT(clipped.x * clipped.y, 0.0f);
+            EXPECT_LT(clipped.x * clipped.y, 0.3f * kCatcher.x * kCatcher.y);
             cv::Mat inner, outer;
             cv::erode(expected, inner, cv::Mat(), {-1, -1}, 2);
             cv::dilate(expected, outer, cv::Mat(), {-1, -1}, soft ? 6 : 2);
