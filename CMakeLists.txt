@@ -16,6 +16,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+# Before any module: te_add_module() writes CMAKE_INSTALL_INCLUDEDIR into the
+# exported include path, and it is empty until GNUInstallDirs defines it.
+include(GNUInstallDirs)
 include(ThirdEyeDependencies)
 include(ThirdEyeModule)
 

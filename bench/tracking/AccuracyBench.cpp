@@ -2,7 +2,8 @@
 // exact ground truth —
 //   detection rate and false positives, corner RMSE, median and 95th
 //   percentile rotation and translation error (sweep: one marker 60-400 px
-//   wide at 10-60 degrees per frame, 1280x720, noise, lighting gradient);
+//   wide at 10-60 degrees per frame, 1280x720, noise, lighting gradient;
+//   counted over the markers in that range — others of the table may show);
 //   jitter (a static camera, noise only changing): frame-to-frame RMS of the
 //   translation (mm) and rotation (deg), divided by sqrt(2) — the per-frame
 //   noise of the pose.
@@ -37,12 +38,12 @@ void sweep(Row& row, const bench::Setting& s, int frames) {
         ids.clear();
         for (const auto& m : ms)
             ids.push_back(m.id);
-        const auto mt = bench::match(f, ids);
+        const auto mt = bench::match(f, ids, true);
         row.match.expected += mt.expected;
         row.match.found += mt.found;
         row.match.falsePositives += mt.falsePositives;
         for (const auto& truth : f.truth->markers) {
-            if (!truth.fullyVisible)
+            if (!bench::inDesignRange(truth))
                 continue;
             for (const auto& m : ms) {
                 if (m.id != truth.id)
@@ -106,9 +107,12 @@ int main(int argc, char** argv) {
     const int still = quick ? 8 : 60;
     const std::string april = "DICT_APRILTAG_36h11";
     const std::vector<bench::Setting> settings = {
-        {"aruco default (ArUco3, own subpix)", {}},
+        {"aruco default (ArUco3, edges)", {}},
+        {"aruco default, cornerrefinement=subpix", {"tracker.aruco.cornerrefinement=subpix"}},
         {"aruco default, cornerrefinement=none", {"tracker.aruco.cornerrefinement=none"}},
-        {"aruco fast=false, subpix", {"tracker.aruco.fast=false"}},
+        {"aruco fast=false, edges", {"tracker.aruco.fast=false"}},
+        {"aruco fast=false, subpix",
+         {"tracker.aruco.fast=false", "tracker.aruco.cornerrefinement=subpix"}},
         {"aruco fast=false, contour",
          {"tracker.aruco.fast=false", "tracker.aruco.cornerrefinement=contour"}},
         {"aruco fast=false, apriltag refinement",

@@ -68,12 +68,20 @@ struct Match {
     int expected = 0, found = 0, falsePositives = 0;
 };
 
-/// Counts the fully visible truth markers found (by id) and the ids reported
-/// that the frame does not contain.
-inline Match match(const Frame& f, const std::vector<int>& ids) {
+/// The accuracy targets' population: fully visible, 60-400 px wide, 10-60
+/// degrees from the normal (a sweep frame may show other markers, steeper).
+inline bool inDesignRange(const MarkerTruth& t) {
+    return t.fullyVisible && t.viewAngle >= 10 && t.viewAngle <= 60 && t.apparentWidth >= 60 &&
+           t.apparentWidth <= 400;
+}
+
+/// Counts the truth markers found (by id) — the fully visible ones, or with
+/// `designRangeOnly` those inDesignRange — and the ids reported that the
+/// frame does not contain.
+inline Match match(const Frame& f, const std::vector<int>& ids, bool designRangeOnly = false) {
     Match m;
     for (const auto& t : f.truth->markers) {
-        if (!t.fullyVisible)
+        if (designRangeOnly ? !inDesignRange(t) : !t.fullyVisible)
             continue;
         ++m.expected;
         for (int id : ids)

@@ -201,9 +201,8 @@ int main(int argc, char** argv) {
     const Sequence orbit = render("orbit (video)", bench::orbitScene(size, "DICT_6X6_250"), frames);
 
     const std::vector<bench::Setting> still = {
-        {"ThirdEye default (aruco, ArUco3 minmarkersize 0.025, subpix)", {}},
-        {"ThirdEye aruco fast=false (OpenCV full-res search, subpix)",
-         {"tracker.aruco.fast=false"}},
+        {"ThirdEye default (aruco, ArUco3 minmarkersize 0.025, edges)", {}},
+        {"ThirdEye aruco fast=false (OpenCV full-res search, edges)", {"tracker.aruco.fast=false"}},
         {"ThirdEye aruco minmarkersize 0.04", {"tracker.aruco.minmarkersize=0.04"}},
         {"ThirdEye aruco minmarkersize 0.015", {"tracker.aruco.minmarkersize=0.015"}},
     };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
@@ -23,29 +24,31 @@ float sample(const cv::Mat& g, float x, float y) {
 
 } // namespace
 
-void refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& c, double range) {
+bool refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& c, double range,
+                   const EdgeCamera* camera, std::vector<cv::Point2f>& scratch) {
     if (c.size() != 4)
-        return;
+        return false;
     const cv::Point2f centre = (c[0] + c[1] + c[2] + c[3]) * 0.25f;
-    const float r = static_cast<float>(range), step = 1.0f;
+    // At least 3 px each way, finer steps on small markers.
+    const float r = std::max(3.0f, static_cast<float>(range)), step = r < 5 ? 0.5f : 1.0f;
     const float lo = 1.0f, hiX = static_cast<float>(gray.cols) - 2.0f,
                 hiY = static_cast<float>(gray.rows) - 2.0f;
-    std::array<cv::Vec4f, 4> lines;
-    std::vector<cv::Point2f> pts;
-    std::vector<float> profile;
+    std::array<int, 5> start{}; // edge points of side k: scratch[start[k], start[k + 1])
+    std::array<float, 64> profile{};
+    scratch.clear();
     for (int k = 0; k < 4; ++k) {
+        start[static_cast<std::size_t>(k)] = static_cast<int>(scratch.size());
         const cv::Point2f a = c[static_cast<std::size_t>(k)],
                           b = c[static_cast<std::size_t>((k + 1) % 4)];
         const cv::Point2f d = b - a;
         const float len = std::sqrt(d.dot(d));
         if (len < 8)
-            return;
+            return false;
         const cv::Point2f u = d * (1.0f / len);
         cv::Point2f n(u.y, -u.x); // outward: away from the centre
         if (n.dot((a + b) * 0.5f - centre) < 0)
             n = -n;
         const int m = std::clamp(static_cast<int>(len / 6), 6, 20);
-        pts.clear();
         for (int i = 0; i < m; ++i) {
             // Away from the corners, where the other edge would interfere.
             const float t = 0.15f + 0.7f * (static_cast<float>(i) + 0.5f) / static_cast<float>(m);
@@ -56,19 +59,22 @@ void refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& c, double rang
                 continue;
             // The strongest dark-to-bright step going outward: the black
             // border's outer edge (the inner bits' edges step the other way).
-            profile.clear();
-            for (float s = -r; s <= r + 1e-3f; s += step)
-                profile.push_back(sample(gray, p.x + s * n.x, p.y + s * n.y));
+            int count = 0;
+            for (float s = -r; s <= r + 1e-3f && count < static_cast<int>(profile.size());
+                 s += step)
+                profile[static_cast<std::size_t>(count++)] =
+                    sample(gray, p.x + s * n.x, p.y + s * n.y);
             int best = -1;
-            float bestD = 8.0f; // grey levels over 2 px: ignore flat noise
-            for (std::size_t j = 1; j + 1 < profile.size(); ++j) {
-                const float dj = profile[j + 1] - profile[j - 1];
+            float bestD = 8.0f; // grey levels over two steps: ignore flat noise
+            for (int j = 1; j + 1 < count; ++j) {
+                const float dj = profile[static_cast<std::size_t>(j + 1)] -
+                                 profile[static_cast<std::size_t>(j - 1)];
                 if (dj > bestD) {
                     bestD = dj;
-                    best = static_cast<int>(j);
+                    best = j;
                 }
             }
-            if (best < 2 || best + 2 >= static_cast<int>(profile.size()))
+            if (best < 2 || best + 2 >= count)
                 continue;
             // Sub-sample peak of the derivative (parabola through 3 values).
             const float dm = profile[static_cast<std::size_t>(best)] -
@@ -79,12 +85,26 @@ void refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& c, double rang
             float off = 0;
             if (std::abs(den) > 1e-6f)
                 off = std::clamp(0.5f * (dm - dp) / den, -0.5f, 0.5f);
-            const float sPeak = -r + (static_cast<float>(best) + off) * step;
-            pts.push_back(p + sPeak * n);
+            scratch.push_back(p + (-r + (static_cast<float>(best) + off) * step) * n);
         }
-        if (pts.size() < 4)
-            return;
-        cv::fitLine(pts, lines[static_cast<std::size_t>(k)], cv::DIST_HUBER, 0, 0.01, 0.01);
+        if (static_cast<int>(scratch.size()) - start[static_cast<std::size_t>(k)] < 4)
+            return false;
+    }
+    start[4] = static_cast<int>(scratch.size());
+    // Straight edges are straight only without lens distortion: fit the
+    // lines where they are straight, in the undistorted image.
+    const bool undistort = camera && camera->distorted;
+    if (undistort) {
+        for (auto& p : scratch)
+            p += camera->offset;
+        cv::undistortPoints(scratch, scratch, camera->K, camera->D, cv::noArray(), camera->K);
+    }
+    std::array<cv::Vec4f, 4> lines;
+    for (int k = 0; k < 4; ++k) {
+        const auto first = scratch.begin() + start[static_cast<std::size_t>(k)];
+        const auto last = scratch.begin() + start[static_cast<std::size_t>(k + 1)];
+        cv::fitLine(std::vector<cv::Point2f>(first, last), lines[static_cast<std::size_t>(k)],
+                    cv::DIST_HUBER, 0, 0.01, 0.01);
     }
     // Corner k is where side k-1 (ending at it) meets side k (starting at it).
     std::array<cv::Point2f, 4> out;
@@ -93,15 +113,33 @@ void refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& c, double rang
         const cv::Vec4f& l2 = lines[static_cast<std::size_t>(k)];
         const float den = l1[0] * l2[1] - l1[1] * l2[0];
         if (std::abs(den) < 1e-3f)
-            return; // parallel: keep the corners as they are
+            return false; // parallel: keep the corners as they are
         const float t = ((l2[2] - l1[2]) * l2[1] - (l2[3] - l1[3]) * l2[0]) / den;
         out[static_cast<std::size_t>(k)] = cv::Point2f(l1[2] + t * l1[0], l1[3] + t * l1[1]);
-        if (cv::norm(out[static_cast<std::size_t>(k)] - c[static_cast<std::size_t>(k)]) >
-            3 * range + 2)
-            return; // implausible jump: keep the original corners
+    }
+    if (undistort) {
+        // Back into the distorted image: K^-1, then projectPoints with D.
+        std::array<cv::Point3f, 4> rays;
+        for (int k = 0; k < 4; ++k) {
+            const cv::Point2f& p = out[static_cast<std::size_t>(k)];
+            rays[static_cast<std::size_t>(k)] =
+                cv::Point3f(static_cast<float>((p.x - camera->K(0, 2)) / camera->K(0, 0)),
+                            static_cast<float>((p.y - camera->K(1, 2)) / camera->K(1, 1)), 1.0f);
+        }
+        std::vector<cv::Point2f> projected;
+        cv::projectPoints(std::vector<cv::Point3f>(rays.begin(), rays.end()), cv::Vec3d(0, 0, 0),
+                          cv::Vec3d(0, 0, 0), camera->K, camera->D, projected);
+        for (int k = 0; k < 4; ++k)
+            out[static_cast<std::size_t>(k)] =
+                projected[static_cast<std::size_t>(k)] - camera->offset;
     }
     for (int k = 0; k < 4; ++k)
+        if (cv::norm(out[static_cast<std::size_t>(k)] - c[static_cast<std::size_t>(k)]) >
+            3 * range + 2)
+            return false; // implausible jump: keep the original corners
+    for (int k = 0; k < 4; ++k)
         c[static_cast<std::size_t>(k)] = out[static_cast<std::size_t>(k)];
+    return true;
 }
 
 cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& o) {
@@ -118,6 +156,9 @@ cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& o) {
         break;
     case CornerRefinement::AprilTag:
         p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_APRILTAG;
+        break;
+    case CornerRefinement::Edges: // ThirdEye's, after detection
+        p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
         break;
     }
     p->cornerRefinementWinSize = o.cornerRefinementWinSize;
@@ -155,23 +196,54 @@ ArucoBackend::ArucoBackend(const ArucoOptions& options)
     roi.fast = true;
     m_roiParams = arucoParameters(roi);
     // Measured on OpenCV 4.6: with useAruco3Detection every
-    // cornerRefinementMethod gives the unrefined corners. So in fast mode
-    // (and on the fast path, which uses it) the corners are refined here, at
-    // full resolution, with cornerSubPix.
-    if (options.cornerRefinement != CornerRefinement::None) {
-        m_ownSubpix = true;
-        m_subpixCriteria = cv::TermCriteria(cv::TermCriteria::MAX_ITER | cv::TermCriteria::EPS,
-                                            m_params->cornerRefinementMaxIterations,
-                                            m_params->cornerRefinementMinAccuracy);
-        if (options.fast && options.cornerRefinement != CornerRefinement::Subpix)
-            logWarning(std::string("tracker.aruco.cornerrefinement = ") +
-                       toString(options.cornerRefinement) +
-                       " is ignored by OpenCV 4.6 in ArUco3 mode (tracker.aruco.fast = true); "
-                       "corners are refined with subpix instead");
-    }
+    // cornerRefinementMethod gives the unrefined corners. So in ArUco3
+    // searches (fast mode and the fast path's regions) ThirdEye refines:
+    // edges as asked, subpix as asked, contour/apriltag become edges.
+    const CornerRefinement r = options.cornerRefinement;
+    m_ownFast = r == CornerRefinement::None     ? CornerRefinement::None
+                : r == CornerRefinement::Subpix ? CornerRefinement::Subpix
+                                                : CornerRefinement::Edges;
+    m_ownFull = r == CornerRefinement::Edges ? CornerRefinement::Edges : CornerRefinement::None;
+    if (options.fast && (r == CornerRefinement::Contour || r == CornerRefinement::AprilTag))
+        logWarning(std::string("tracker.aruco.cornerrefinement = ") + toString(r) +
+                   " is ignored by OpenCV 4.6 in ArUco3 mode (tracker.aruco.fast = true); "
+                   "corners are refined with edges instead");
+    m_subpixCriteria = cv::TermCriteria(cv::TermCriteria::MAX_ITER | cv::TermCriteria::EPS,
+                                        m_params->cornerRefinementMaxIterations,
+                                        m_params->cornerRefinementMinAccuracy);
     if (options.fast)
         m_params->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
     m_roiParams->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
+}
+
+void ArucoBackend::refine(const cv::Mat& gray, CornerRefinement method) {
+    if (method == CornerRefinement::None)
+        return;
+    const int cells = m_dictionary->markerSize + 2 * std::max(1, m_options.borderBits);
+    for (auto& c : m_corners) {
+        double minEdge = 1e9;
+        for (int k = 0; k < 4; ++k)
+            minEdge = std::min(minEdge, cv::norm(c[k] - c[(k + 1) % 4]));
+        const double cell = minEdge / cells;
+        // ArUco3's corners come from a polygon fit in the downscaled image
+        // and can be several pixels off on large markers (seen: 7 px on a
+        // 220 px marker). Edge lines fitted at full resolution pull them in
+        // (measured on the benchmark sweep: median 0.08 px, worst 0.48 px,
+        // against 0.18 / 0.49 for cornerSubPix after them and 0.18 / 0.87
+        // for OpenCV's full-resolution subpix).
+        if (method == CornerRefinement::Edges &&
+            refineByEdges(gray, c, std::clamp(0.6 * cell, 1.5, 10.0), &m_camera, m_edgePoints))
+            continue;
+        // cornerSubPix keeps its start point when the corner is outside its
+        // window: first a window as large as a border cell, then the
+        // configured one.
+        const int coarse = std::clamp(static_cast<int>(cell) - 1, 2, 20);
+        const int fine = std::clamp(static_cast<int>(minEdge / 10), 2,
+                                    std::max(2, m_options.cornerRefinementWinSize));
+        if (coarse > fine)
+            cv::cornerSubPix(gray, c, cv::Size(coarse, coarse), cv::Size(-1, -1), m_subpixCriteria);
+        cv::cornerSubPix(gray, c, cv::Size(fine, fine), cv::Size(-1, -1), m_subpixCriteria);
+    }
 }
 
 void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f offset,
@@ -201,23 +273,8 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
     m_corners.clear();
     m_ids.clear();
     cv::aruco::detectMarkers(gray, m_dictionary, m_corners, m_ids, params);
-    if (m_ownSubpix && params->useAruco3Detection) {
-        const int cells = m_dictionary->markerSize + 2 * std::max(1, m_options.borderBits);
-        for (auto& c : m_corners) {
-            double minEdge = 1e9;
-            for (int k = 0; k < 4; ++k)
-                minEdge = std::min(minEdge, cv::norm(c[k] - c[(k + 1) % 4]));
-            // ArUco3's corners come from a polygon fit in the downscaled
-            // image and can be several pixels off on large markers (seen: 7 px
-            // on a 220 px marker) — beyond cornerSubPix's reach (it then keeps
-            // the start point). Edge lines fitted at full resolution pull them
-            // in; cornerSubPix then polishes.
-            refineByEdges(gray, c, std::clamp(0.6 * minEdge / cells, 1.5, 10.0));
-            const int w = std::clamp(static_cast<int>(minEdge / 10), 2,
-                                     std::max(2, m_options.cornerRefinementWinSize));
-            cv::cornerSubPix(gray, c, cv::Size(w, w), cv::Size(-1, -1), m_subpixCriteria);
-        }
-    }
+    m_camera.offset = offset;
+    refine(gray, params->useAruco3Detection ? m_ownFast : m_ownFull);
     // OpenCV 4.6's AprilTag refinement keeps AprilTag's pixel convention
     // (centres at half-integers): its corners sit about +0.5 px off
     // (measured +0.43 px mean on the synthetic sweep, where subpix and

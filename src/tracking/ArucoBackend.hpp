@@ -9,11 +9,22 @@
 
 namespace te {
 
+/// The camera for fitting edges where they are straight: `gray`'s pixel
+/// (x, y) is the frame's (x, y) + offset.
+struct EdgeCamera {
+    cv::Matx33d K = cv::Matx33d::eye();
+    cv::Mat D;
+    bool distorted = false;
+    cv::Point2f offset{0, 0};
+};
+
 /// Moves the four corners of a marker (clockwise, TL first) onto the
-/// intersections of lines fitted to its black border's outer edges, each
-/// edge point found within `range` px of the current side. Keeps the corners
-/// when the fit is not possible or implausible.
-void refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& corners, double range);
+/// intersections of lines fitted to its black border's outer edges (in the
+/// undistorted image when `camera` has distortion), each edge point found
+/// within `range` px of the current side. Returns false and keeps the
+/// corners when the fit is not possible or implausible. `scratch` is reused.
+bool refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& corners, double range,
+                   const EdgeCamera* camera, std::vector<cv::Point2f>& scratch);
 
 /// The DetectorParameters that `options` describe (also used by the bench).
 cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& options);
@@ -24,6 +35,11 @@ public:
     void detect(const cv::Mat& gray, double minSidePx, cv::Point2f offset,
                 std::vector<Detection>& out) override;
     int idCount() const override { return m_dictionary->bytesList.rows; }
+    void setCamera(const cv::Matx33d& K, const cv::Mat& distortion) override {
+        m_camera.K = K;
+        m_camera.D = distortion.clone();
+        m_camera.distorted = cv::countNonZero(distortion) > 0;
+    }
 
 private:
     ArucoOptions m_options;
@@ -32,9 +48,14 @@ private:
     cv::Ptr<cv::aruco::DetectorParameters> m_roiParams; // fast path, ratio set per call
     std::vector<std::vector<cv::Point2f>> m_corners;    // reused across frames
     std::vector<int> m_ids;
-    // OpenCV 4.6 skips corner refinement in ArUco3 mode: refine ourselves.
-    bool m_ownSubpix = false;
+    // What ThirdEye refines itself after detectMarkers: in ArUco3 mode
+    // (OpenCV 4.6 refines nothing there) and for `edges`.
+    CornerRefinement m_ownFast = CornerRefinement::None; // ArUco3 searches
+    CornerRefinement m_ownFull = CornerRefinement::None; // full-resolution searches
     cv::TermCriteria m_subpixCriteria;
+    EdgeCamera m_camera;
+    std::vector<cv::Point2f> m_edgePoints;
+    void refine(const cv::Mat& gray, CornerRefinement method);
 };
 
 } // namespace te

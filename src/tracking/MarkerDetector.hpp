@@ -29,6 +29,9 @@ public:
                         std::vector<Detection>& out) = 0;
     /// Number of ids the backend can report (dictionary / family size).
     virtual int idCount() const = 0;
+    /// The camera of the frames that follow (intrinsics and distortion at
+    /// their size), for backends whose refinement uses it.
+    virtual void setCamera(const cv::Matx33d& /*K*/, const cv::Mat& /*distortion*/) {}
 };
 
 } // namespace te

@@ -116,6 +116,7 @@ void MarkerTracker::updateCamera(cv::Size size) {
     m_camera = m_baseCamera.scaledTo(size);
     m_K = cv::Mat(m_camera.intrinsics().K).clone();
     m_D = m_camera.intrinsics().distortion.clone();
+    m_detector->setCamera(m_camera.intrinsics().K, m_D);
 }
 
 const cv::Mat& MarkerTracker::grayOf(const Frame& f, cv::Size size) {

@@ -21,6 +21,8 @@ const char* toString(CornerRefinement m) {
         return "contour";
     case CornerRefinement::AprilTag:
         return "apriltag";
+    case CornerRefinement::Edges:
+        return "edges";
     }
     return "none";
 }
@@ -62,8 +64,10 @@ void declareTrackerParameters(Schema& s) {
     s.add("tracker.aruco.dictionary", d.aruco.dictionary, "Marker dictionary")
         .oneOf(arucoDictionaryNames());
     s.add("tracker.aruco.cornerrefinement", toString(d.aruco.cornerRefinement),
-          "Corner refinement: none, subpix (cornerSubPix), contour (line fit), apriltag")
-        .oneOf({"none", "subpix", "contour", "apriltag"});
+          "Corner refinement: edges (ThirdEye: border edge lines at full resolution), subpix "
+          "(cornerSubPix), contour, apriltag (OpenCV's; with fast = true only edges and subpix), "
+          "none")
+        .oneOf({"edges", "subpix", "contour", "apriltag", "none"});
     s.add("tracker.aruco.cornerrefinementwinsize", d.aruco.cornerRefinementWinSize,
           "Half window of the corner refinement")
         .range(1, 50)
@@ -190,12 +194,14 @@ CornerRefinement refinementFromString(const std::string& s) {
         return CornerRefinement::None;
     if (s == "subpix")
         return CornerRefinement::Subpix;
+    if (s == "edges")
+        return CornerRefinement::Edges;
     if (s == "contour")
         return CornerRefinement::Contour;
     if (s == "apriltag")
         return CornerRefinement::AprilTag;
     throw Error("tracker.aruco.cornerrefinement: unknown method '" + s +
-                "'; valid: none, subpix, contour, apriltag");
+                "'; valid: edges, subpix, contour, apriltag, none");
 }
 
 // Data bits along one side of a dictionary's markers (4 for DICT_4X4_50, ...).

@@ -2,7 +2,7 @@
 // configuration), its declaration in the Schema and its reader.
 //
 //   tracker = { backend = aruco;  calibrationfile = camera.yml;  patternwidth = 0.05;
-//               aruco = { dictionary = DICT_6X6_250; cornerrefinement = subpix; }
+//               aruco = { dictionary = DICT_6X6_250; cornerrefinement = edges; }
 //               filter = { enabled = true; }   video = { enabled = true; } }
 //
 //   te::Schema s; te::declareTrackerParameters(s);
@@ -25,16 +25,19 @@
 namespace te {
 
 enum class TrackerBackend { Aruco, AprilTag };
-enum class CornerRefinement { None, Subpix, Contour, AprilTag };
+/// Corner refinement of the aruco backend: OpenCV's four methods, and
+/// ThirdEye's `Edges` (lines fitted to the black border's outer edges at
+/// full resolution, intersected; the default).
+enum class CornerRefinement { None, Subpix, Contour, AprilTag, Edges };
 
-/// "aruco", "apriltag" / "none", "subpix", "contour", "apriltag".
+/// "aruco", "apriltag" / "none", "subpix", "contour", "apriltag", "edges".
 const char* toString(TrackerBackend backend);
 const char* toString(CornerRefinement method);
 
 /// OpenCV ArUco (cv::aruco::DetectorParameters; names in brackets).
 struct ArucoOptions {
-    std::string dictionary = "DICT_6X6_250";                      // te::arucoDictionary name
-    CornerRefinement cornerRefinement = CornerRefinement::Subpix; // [cornerRefinementMethod]
+    std::string dictionary = "DICT_6X6_250";                     // te::arucoDictionary name
+    CornerRefinement cornerRefinement = CornerRefinement::Edges; // [cornerRefinementMethod] or ours
     int cornerRefinementWinSize = 5; // px, half window of the sub-pixel search
     /// ArUco3 mode [useAruco3Detection]: candidates are searched in an image
     /// downscaled so that the smallest wanted marker (minMarkerSize) is

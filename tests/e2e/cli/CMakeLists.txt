@@ -23,6 +23,11 @@ set_tests_properties(e2e.run.list_demos PROPERTIES PASS_REGULAR_EXPRESSION "mode
 te_e2e(run.model_headless ${_te}/expect-run.sh ${_out}/model
   $<TARGET_FILE:thirdeye> run configs/model.plf ${_small} --frames 4
   --output ${_out}/model/demo.mp4 --set output.still=${_out}/model/demo.png)
+# `make demo`'s script as the README runs it (fewer, smaller frames).
+te_e2e(make_demo_script ${_te}/expect-run.sh ${_out}/demo
+  ${CMAKE_COMMAND} -E env DEMO_FRAMES=3 DEMO_OUT=${_out}/demo --unset=DISPLAY --unset=WAYLAND_DISPLAY
+  ${PROJECT_SOURCE_DIR}/scripts/demo $<TARGET_FILE:thirdeye>
+  --set input.size.width=320 --set input.size.height=240)
 te_e2e(run.simple_headless ${_te}/expect-run.sh ${_out}/simple
   $<TARGET_FILE:thirdeye> run configs/simple.plf ${_small} --frames 2
   --output ${_out}/simple/frame_%02d.png)

@@ -67,7 +67,10 @@ Errors measure(const SyntheticOptions& so, const std::vector<std::string>& overr
             e.falseIds += known ? 0 : 1;
         }
         for (const MarkerTruth& t : f.truth->markers) {
-            if (!t.fullyVisible)
+            // The population: 60-400 px wide, 10-60 degrees from the
+            // normal (other markers of the table may show, steeper).
+            if (!t.fullyVisible || t.viewAngle < 10 || t.viewAngle > 60 || t.apparentWidth < 60 ||
+                t.apparentWidth > 400)
                 continue;
             ++e.expected;
             const MarkerInfo* m = findId(found, t.id);
@@ -206,9 +209,11 @@ TEST(AccuracyTest, VideoFastPathFindsWhatTheFullSearchFinds) {
 namespace te {
 namespace {
 
-// A marker seen head-on: its two IPPE poses fit equally well and the best
-// fit alternates between them with the noise. The tracker keeps the one
-// nearest the previous frame's pose.
+// A marker seen head-on: its two IPPE poses fit almost equally well and the
+// better fit alternates between them with the noise — the pose "flips". The
+// tracker keeps the branch nearest the previous frame's pose. A flip is
+// counted when the pose reported is the farther of the two solutions from
+// the previous frame's pose.
 TEST(AccuracyTest, HeadOnMarkerDoesNotFlip) {
     SyntheticOptions so;
     so.size = {640, 360};
@@ -223,10 +228,17 @@ TEST(AccuracyTest, HeadOnMarkerDoesNotFlip) {
     auto tracker = makeTracker(test::optionsWith({"tracker.patternwidth=0.05"}), cam);
     auto bestFit = makeTracker(
         test::optionsWith({"tracker.patternwidth=0.05", "tracker.pose.ambiguityratio=1"}), cam);
+    auto flipped = [](const MarkerInfo& m, const cv::Vec3d& previous) {
+        if (m.solutionCount < 2)
+            return false;
+        const auto& other = m.solutions[static_cast<std::size_t>(1 - m.chosen)];
+        return rotationAngleDeg(m.rvec, previous) > rotationAngleDeg(other.rvec, previous);
+    };
     int flips = 0, bestFitFlips = 0, ambiguous = 0;
     cv::Vec3d previous, previousBest;
     Frame f;
-    for (int i = 0; i < 50; ++i) {
+    const int n = 50;
+    for (int i = 0; i < n; ++i) {
         scene.render(i, f);
         const auto& a = tracker->findMarkers(f);
         const auto& b = bestFit->findMarkers(f);
@@ -234,17 +246,18 @@ TEST(AccuracyTest, HeadOnMarkerDoesNotFlip) {
         ASSERT_EQ(b.size(), 1u);
         ambiguous += a[0].ambiguous ? 1 : 0;
         if (i > 0) {
-            flips += rotationAngleDeg(a[0].rvec, previous) > 3.0 ? 1 : 0;
-            bestFitFlips += rotationAngleDeg(b[0].rvec, previousBest) > 3.0 ? 1 : 0;
+            flips += flipped(a[0], previous) ? 1 : 0;
+            bestFitFlips += flipped(b[0], previousBest) ? 1 : 0;
         }
         previous = a[0].rvec;
         previousBest = b[0].rvec;
     }
-    std::cout << "head-on: ambiguous " << ambiguous << "/50, jumps > 3 deg: tracker " << flips
+    std::cout << "head-on: ambiguous " << ambiguous << "/" << n << ", flips: tracker " << flips
               << ", best fit " << bestFitFlips << "\n";
-    EXPECT_GT(ambiguous, 25);
-    EXPECT_GE(bestFitFlips, 5); // the problem is real here
-    EXPECT_LE(flips, 2);
+    EXPECT_GT(ambiguous, n / 2);
+    EXPECT_GE(bestFitFlips, 10); // the problem is real here
+    EXPECT_LE(flips, 3);         // left: frames not flagged ambiguous
+    EXPECT_LE(5 * flips, bestFitFlips);
 }
 
 } // namespace
