@@ -162,6 +162,8 @@ void App::setup() {
     }
     if (m_context->isWindow())
         m_present = m_stats.stage("present");
+    if (m_options.pipeline)
+        m_wait = m_stats.stage("pipeline wait");
     setFpsLimit(m_options.fpsLimit);
     m_setUp = true;
     m_startTime = nowSeconds();
@@ -231,7 +233,11 @@ bool App::step() {
         fresh = true;
         m_pendingFrame = false;
     } else if (m_seek != 0 || (!m_paused && !m_inputEnded)) {
-        if (m_seek != 0) {
+        if (m_seek != 0 && m_options.pipeline) {
+            logWarning("app.pipeline: the frames ahead are already read; cannot go to another "
+                       "frame (set app.pipeline = false to browse)");
+            m_seek = 0;
+        } else if (m_seek != 0) {
             if (m_seek > 0)
                 m_source->next();
             else
@@ -239,7 +245,10 @@ bool App::step() {
             m_seek = 0;
             m_inputEnded = false;
         }
-        if (readFrame()) {
+        if (m_options.pipeline) {
+            if (!nextPipelined())
+                return false;
+        } else if (readFrame()) {
             fresh = true;
         } else if (!m_context->isWindow()) {
             return false;
@@ -297,6 +306,34 @@ bool App::step() {
     return true;
 }
 
+bool App::nextPipelined() {
+    // The first frame was read and tracked here in setup()/step(); starting
+    // the worker afterwards hands it the tracker with that state.
+    if (!m_pipeline)
+        m_pipeline = std::make_unique<FramePipeline>(*m_source, *m_tracker, 2);
+    const double t0 = nowSeconds();
+    const FramePipeline::Item& it = m_pipeline->next();
+    m_stats.add(m_wait, (nowSeconds() - t0) * 1e3);
+    if (it.end) {
+        if (!it.error.empty())
+            throw Error(it.error);
+        if (!m_context->isWindow())
+            return false;
+        handleEnd();
+        return true;
+    }
+    m_item = &it;
+    m_shown = &it.frame;
+    m_markers = &it.result.markers;
+    m_stats.add(m_input, it.inputMs);
+    m_stats.add(m_tracking, it.trackMs);
+    return true;
+}
+
+glm::mat4 App::projection() const {
+    return m_item ? m_item->projection : m_tracker->projectionMatrix();
+}
+
 void App::handleEnd() {
     if (!m_inputEnded)
         logInfo("input: " + m_source->info().name +
@@ -323,12 +360,13 @@ void App::present() {
 cv::Mat& App::image() {
     if (!m_imageValid) {
         const double t0 = nowSeconds();
-        if (m_frame.format == PixelFormat::BGR) {
-            m_frame.pixels.copyTo(m_image);
+        const Frame& f = frame();
+        if (f.format == PixelFormat::BGR) {
+            f.pixels.copyTo(m_image);
         } else {
             Frame bgr;
             bgr.pixels = m_image;
-            convertFrame(m_frame, PixelFormat::BGR, bgr);
+            convertFrame(f, PixelFormat::BGR, bgr);
             m_image = bgr.pixels;
         }
         const double ms = (nowSeconds() - t0) * 1e3;
@@ -350,7 +388,7 @@ void App::drawBackground() {
     if (m_imageValid)
         m_background->upload(m_image, PixelFormat::BGR);
     else
-        m_background->upload(m_frame);
+        m_background->upload(frame());
     const auto& t = m_background->lastTiming();
     double upload = t.upload;
     if (m_options.finishStages) {
@@ -362,13 +400,14 @@ void App::drawBackground() {
         m_stats.add(m_conversion, t.conversion);
     m_stats.add(m_upload, upload);
     m_insideRender += t.conversion + upload;
+    m_lastUploadMs = t.conversion + upload;
     m_background->draw(m_target->size(), m_target->samples());
 }
 
 Viewport App::imageViewport() const {
     if (!m_target)
         return {};
-    return Background::fitRect(m_frame.size, m_target->size(), m_render.background.fit);
+    return Background::fitRect(frame().size, m_target->size(), m_render.background.fit);
 }
 
 Shader App::loadShader(const std::string& vertex, const std::string& fragment,
@@ -387,7 +426,7 @@ void App::saveScreenshot(const cv::Mat& image) {
     if (file.empty()) {
         char name[64];
         std::snprintf(name, sizeof name, "thirdeye-%06lld-%d.png",
-                      static_cast<long long>(m_frame.index), ++m_screenshotCount);
+                      static_cast<long long>(frame().index), ++m_screenshotCount);
         file = m_options.output.screenshots / name;
     }
     writeImageFile(file, image, "output.screenshots");

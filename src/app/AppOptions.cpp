@@ -31,6 +31,9 @@ void declareAppParameters(Schema& s) {
           "Wait for the GPU after uploading and after rendering, so each stage's time includes "
           "its GPU work (false: more overlap, less honest timings)");
     s.add("app.printstats", true, "Print the per-stage timing table at the end of a run");
+    s.add("app.pipeline", false,
+          "Read and track the next frame on a worker thread while the current one renders "
+          "(same frames, same order, same poses; one frame of latency; no seeking)");
 
     s.group("output", "Files written while running (each to a temporary name, renamed when "
                       "complete)");
@@ -84,6 +87,7 @@ AppOptions appOptions(const ParameterList& pl) {
     o.fpsLimit = pl.get<double>("app.fpslimit");
     o.finishStages = pl.get<bool>("app.finishstages");
     o.printStats = pl.get<bool>("app.printstats");
+    o.pipeline = pl.get<bool>("app.pipeline");
     o.output.video = pl.get<std::string>("output.video");
     o.output.codec = pl.get<std::string>("output.codec");
     o.output.fps = pl.get<double>("output.fps");

@@ -40,6 +40,7 @@
 #include <optional>
 #include <string>
 #include <thirdeye/app/AppOptions.hpp>
+#include <thirdeye/app/FramePipeline.hpp>
 #include <thirdeye/app/Overlay.hpp>
 #include <thirdeye/app/Sink.hpp>
 #include <thirdeye/config/ParameterList.hpp>
@@ -132,7 +133,7 @@ protected:
 
     // ---- what render() works with -----------------------------------------------------------
     /// The current frame, as the source delivered it.
-    const Frame& frame() const { return m_frame; }
+    const Frame& frame() const { return *m_shown; }
     /// The current frame as BGR, to draw on (converted and copied on first
     /// use in a step; drawBackground() then shows it instead of frame()).
     cv::Mat& image();
@@ -140,11 +141,13 @@ protected:
     Overlay overlay();
     /// Markers the tracker found in the current frame.
     const std::vector<MarkerInfo>& markers() const;
+    /// The tracker. With app.pipeline it runs on the pipeline's worker
+    /// thread: use markers() and projection(), not the tracker's own state.
     Tracker& tracker() { return *m_tracker; }
     const CameraModel& camera() const { return m_tracker->camera(); }
     /// The camera's OpenGL projection (tracker.near/far); pair with a
     /// marker's modelMatrix, inside imageViewport().
-    glm::mat4 projection() const { return m_tracker->projectionMatrix(); }
+    glm::mat4 projection() const;
     FrameSource& input() { return *m_source; }
     Background& background() { return *m_background; }
     GlContext& context() { return *m_context; }
@@ -157,6 +160,10 @@ protected:
     /// Converts and uploads the frame (image() if it was used) and draws it
     /// behind the scene; leaves the viewport at imageViewport().
     void drawBackground();
+    /// Milliseconds the last drawBackground() spent converting and uploading
+    /// (what it added to the conversion and upload stages; the rest of its
+    /// time is the draw).
+    double lastUploadMs() const { return m_lastUploadMs; }
     /// Size of the render target (render.width/height, or the frame's size).
     cv::Size targetSize() const { return m_target ? m_target->size() : cv::Size(); }
     /// Where the image lies in the target: draw 3D content in this viewport.
@@ -168,6 +175,7 @@ private:
     void handleEnd();
     void present();
     bool readFrame();
+    bool nextPipelined();
     void saveScreenshot(const cv::Mat& image);
 
     AppArguments m_args;
@@ -183,8 +191,12 @@ private:
     std::unique_ptr<Framebuffer> m_target;
     std::unique_ptr<Background> m_background;
     std::vector<std::unique_ptr<Sink>> m_sinks;
+    // After the source and the tracker: destroyed (worker joined) before them.
+    std::unique_ptr<FramePipeline> m_pipeline;
+    const FramePipeline::Item* m_item = nullptr; // the pipelined frame shown, if any
 
     Frame m_frame;
+    const Frame* m_shown = &m_frame; // m_frame, or the pipeline item's frame
     const std::vector<MarkerInfo>* m_markers = nullptr;
     cv::Mat m_image; // BGR copy for drawing, valid while m_imageValid
     bool m_imageValid = false;
@@ -193,8 +205,9 @@ private:
 
     Stats m_stats;
     Stats::StageId m_input{}, m_conversion{}, m_tracking{}, m_upload{}, m_renderStage{},
-        m_readback{}, m_outputStage{}, m_present{};
+        m_readback{}, m_outputStage{}, m_present{}, m_wait{};
     double m_insideRender = 0; // conversion + upload ms spent inside render()
+    double m_lastUploadMs = 0; // of the last drawBackground()
 
     bool m_setUp = false, m_finished = false, m_pendingFrame = false, m_inputEnded = false;
     bool m_quit = false, m_paused = false;

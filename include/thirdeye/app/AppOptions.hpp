@@ -36,6 +36,7 @@ struct AppOptions {
     double fpsLimit = 0;      // at most this many frames per second (0 = no limit)
     bool finishStages = true; // glFinish after GL stages so GPU time is counted where it is spent
     bool printStats = true;   // print the per-stage timing table at the end
+    bool pipeline = false;    // read and track the next frame on a worker while rendering
 };
 
 void declareAppParameters(Schema& schema);

@@ -1,0 +1,196 @@
+// The per-frame loop allocates nothing in steady state. Global operator
+// new/delete are replaced by counting versions; each thread counts its own
+// allocations, so with app.pipeline the main thread (ThirdEye's frame loop:
+// conversion, upload, background, shadow and main pass, read-back, stats)
+// is counted apart from the worker (the source and the tracker, whose
+// OpenCV / AprilTag detectors allocate inside and are reported, not
+// asserted). malloc() calls made by C libraries (Mesa, libapriltag) are not
+// operator new and are not counted.
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <gtest/gtest.h>
+#include <new>
+#include <thirdeye/benchmark/BenchApp.hpp>
+#include <thirdeye/config/ParameterList.hpp>
+#include <thirdeye/config/Schema.hpp>
+#include <thirdeye/core/Stats.hpp>
+#include <thirdeye/input/FrameSource.hpp>
+#include <thirdeye/input/InputOptions.hpp>
+#include <thirdeye/tracking/Tracker.hpp>
+#include <thirdeye/tracking/TrackerOptions.hpp>
+
+namespace {
+
+std::atomic<bool> g_counting{false};
+std::atomic<long long> g_all{0};
+thread_local long long t_mine = 0;
+
+void* counted(std::size_t n) {
+    if (g_counting.load(std::memory_order_relaxed)) {
+        ++t_mine;
+        g_all.fetch_add(1, std::memory_order_relaxed);
+    }
+    if (void* p = std::malloc(n ? n : 1))
+        return p;
+    throw std::bad_alloc();
+}
+
+void* countedAligned(std::size_t n, std::align_val_t a) {
+    if (g_counting.load(std::memory_order_relaxed)) {
+        ++t_mine;
+        g_all.fetch_add(1, std::memory_order_relaxed);
+    }
+    const auto align = static_cast<std::size_t>(a);
+    if (void* p = std::aligned_alloc(align, (n + align - 1) / align * align))
+        return p;
+    throw std::bad_alloc();
+}
+
+} // namespace
+
+void* operator new(std::size_t n) {
+    return counted(n);
+}
+void* operator new[](std::size_t n) {
+    return counted(n);
+}
+void* operator new(std::size_t n, std::align_val_t a) {
+    return countedAligned(n, a);
+}
+void* operator new[](std::size_t n, std::align_val_t a) {
+    return countedAligned(n, a);
+}
+void operator delete(void* p) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+    std::free(p);
+}
+
+using namespace te;
+
+namespace {
+
+struct Counts {
+    long long mainThread = 0, allThreads = 0;
+};
+
+// Runs the bench app headless, warms up, then counts over `frames` frames
+// (the driver's read-back included, as thirdeye bench does it).
+Counts count(BenchCase c, bool pipeline, int frames) {
+    BenchApp app(c, 10);
+    for (const char* o : {"screen.mode=headless", "app.printstats=false", "input.mode=synthetic",
+                          "input.size.width=640", "input.size.height=360"})
+        app.addOverride(o);
+    app.addOverride(std::string("app.pipeline=") + (pipeline ? "true" : "false"));
+    app.setup();
+    auto frame = [&] {
+        EXPECT_TRUE(app.step());
+        app.lastOutput();
+    };
+    frame();
+    if (c != BenchCase::Streaming)
+        app.setPaused(true);
+    for (int i = 0; i < 20; ++i) // warm-up: buffers reach their steady sizes
+        frame();
+    t_mine = 0;
+    g_all = 0;
+    g_counting = true;
+    for (int i = 0; i < frames; ++i)
+        frame();
+    g_counting = false;
+    const Counts out{t_mine, g_all.load()};
+    app.finish();
+    return out;
+}
+
+} // namespace
+
+TEST(Allocations, StillImageLoopAllocatesNothing) {
+    // Background draw, shadow pass, main pass, read-back: ThirdEye's own code.
+    const Counts n = count(BenchCase::Still, false, 100);
+    EXPECT_EQ(n.allThreads, 0);
+}
+
+TEST(Allocations, PipelinedMainThreadAllocatesNothing) {
+    // New frames every step: conversion, upload, rendering and read-back on
+    // the main thread; input and tracking on the worker.
+    const Counts n = count(BenchCase::Streaming, true, 100);
+    EXPECT_EQ(n.mainThread, 0);
+    const long long worker = n.allThreads - n.mainThread;
+    std::printf("worker thread (synthetic input + ArUco tracking): %lld allocations in 100 frames "
+                "(%.1f per frame)\n",
+                worker, static_cast<double>(worker) / 100.0);
+    RecordProperty("worker_allocations_per_100_frames", std::to_string(worker));
+}
+
+TEST(Allocations, SequentialStreamingReportsTheTotal) {
+    const Counts n = count(BenchCase::Streaming, false, 100);
+    std::printf("sequential streaming loop (input + tracking included): %lld allocations in 100 "
+                "frames (%.1f per frame)\n",
+                n.allThreads, static_cast<double>(n.allThreads) / 100.0);
+    RecordProperty("sequential_allocations_per_100_frames", std::to_string(n.allThreads));
+    SUCCEED();
+}
+
+namespace {
+
+long long countFor(int frames, const std::function<void()>& fn) {
+    t_mine = 0;
+    g_counting = true;
+    for (int i = 0; i < frames; ++i)
+        fn();
+    g_counting = false;
+    return t_mine;
+}
+
+} // namespace
+
+TEST(Allocations, ReportsInputAndTrackerApart) {
+    // What the worker's count is made of: the synthetic source's read() and
+    // the tracker's track(), each counted alone on the same frames.
+    Schema schema;
+    declareInputParameters(schema);
+    declareTrackerParameters(schema);
+    ParameterList pl;
+    for (const char* o : {"input.mode=synthetic", "input.size.width=640", "input.size.height=360"})
+        pl.applyOverride(o);
+    schema.validate(pl);
+    schema.applyDefaults(pl);
+    auto source = makeFrameSource(inputOptions(pl));
+    Frame frame;
+    ASSERT_TRUE(source->read(frame));
+    auto tracker = makeTracker(trackerOptions(pl), CameraModel(frame.truth->camera, "synthetic"));
+    for (int i = 0; i < 20; ++i) {
+        source->read(frame);
+        tracker->track(frame);
+    }
+    const long long input = countFor(100, [&] { source->read(frame); });
+    const long long tracking = countFor(100, [&] { tracker->track(frame); });
+    std::printf("synthetic source read(): %.1f allocations per frame; ArUco tracker track(): %.1f "
+                "per frame\n",
+                static_cast<double>(input) / 100.0, static_cast<double>(tracking) / 100.0);
+    RecordProperty("input_allocations_per_100_frames", std::to_string(input));
+    RecordProperty("tracker_allocations_per_100_frames", std::to_string(tracking));
+    SUCCEED();
+}
