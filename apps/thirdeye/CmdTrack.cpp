@@ -16,22 +16,25 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thirdeye/app/Parameters.hpp>
 #include <thirdeye/config/Schema.hpp>
+#include <thirdeye/core/AtomicFile.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/core/Stats.hpp>
 #include <thirdeye/input/InputOptions.hpp>
 #include <thirdeye/tracking/Tracker.hpp>
-#include <unistd.h>
 
 namespace te::cli {
 
@@ -149,45 +152,32 @@ nlohmann::json frameJson(const Frame& f, const TrackingResult& r, bool haveBoard
             {"ms", ms},         {"markers", markers},  {"board", board}};
 }
 
-// The output file: a temporary name, renamed into place by commit().
+// The JSON lines go to stdout, or to --output through its temporary name
+// (renamed into place by commit(), removed if the run fails).
 class OutputFile {
 public:
-    explicit OutputFile(const std::string& path) : m_final(path) {
+    explicit OutputFile(const std::string& path) {
         if (path.empty())
             return;
-        m_temp = m_final;
-        m_temp += ".tmp-" + std::to_string(::getpid());
-        m_out.open(m_temp);
+        m_file.emplace(path, "--output");
+        m_out.open(m_file->temp());
         if (!m_out)
-            throw Error("--output: cannot write '" + m_temp.string() +
-                        "' (does the folder exist?)");
+            throw Error("--output: cannot write '" + path + "': " + std::strerror(errno) +
+                        " (does the folder exist?)");
     }
-    ~OutputFile() {
-        if (!m_temp.empty() && !m_committed) {
-            m_out.close();
-            std::error_code ec;
-            std::filesystem::remove(m_temp, ec);
-        }
-    }
-    std::ostream& stream() { return m_temp.empty() ? std::cout : m_out; }
+    std::ostream& stream() { return m_file ? m_out : std::cout; }
     void commit() {
-        if (m_temp.empty())
+        if (!m_file)
             return;
         m_out.close();
         if (!m_out)
-            throw Error("--output: writing '" + m_temp.string() + "' failed");
-        std::error_code ec;
-        std::filesystem::rename(m_temp, m_final, ec);
-        if (ec)
-            throw Error("--output: cannot rename '" + m_temp.string() + "' to '" +
-                        m_final.string() + "': " + ec.message());
-        m_committed = true;
+            throw Error("--output: writing '" + m_file->file().string() + "' failed");
+        m_file->commit();
     }
 
 private:
-    std::filesystem::path m_final, m_temp;
+    std::optional<PendingFile> m_file; // declared first: destroyed after the stream closes
     std::ofstream m_out;
-    bool m_committed = false;
 };
 
 int runTrack(const TrackArgs& a) {

@@ -1,4 +1,4 @@
-#include "AtomicFile.hpp"
+#include "OutputFolder.hpp"
 
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
@@ -7,6 +7,7 @@
 #include <thirdeye/calib/CalibrationJob.hpp>
 #include <thirdeye/calib/CameraFile.hpp>
 #include <thirdeye/calib/ImageList.hpp>
+#include <thirdeye/core/AtomicFile.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/core/Stats.hpp>

@@ -1,9 +1,10 @@
-#include "AtomicFile.hpp"
+#include "OutputFolder.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <opencv2/core/persistence.hpp>
 #include <thirdeye/calib/CameraFile.hpp>
+#include <thirdeye/core/AtomicFile.hpp>
 #include <thirdeye/core/Error.hpp>
 
 namespace te {

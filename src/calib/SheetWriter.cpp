@@ -1,4 +1,4 @@
-#include "AtomicFile.hpp"
+#include "OutputFolder.hpp"
 
 #include <algorithm>
 #include <array>
@@ -14,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <thirdeye/calib/SheetWriter.hpp>
+#include <thirdeye/core/AtomicFile.hpp>
 #include <thirdeye/core/Error.hpp>
 
 namespace te {

@@ -11,6 +11,7 @@
 #include <ostream>
 #include <system_error>
 #include <thirdeye/config/ParameterList.hpp>
+#include <thirdeye/core/AtomicFile.hpp>
 #include <thirdeye/core/Error.hpp>
 
 namespace te {
@@ -410,29 +411,7 @@ void ParameterList::printAll(std::ostream& os) const {
 }
 
 void ParameterList::save(const std::filesystem::path& file) const {
-    const std::string text = toPlf();
-    std::filesystem::path tmp = file;
-    tmp += ".tmp";
-    auto fail = [&](int err) {
-        std::error_code ec;
-        std::filesystem::remove(tmp, ec);
-        throw Error("cannot write configuration file '" + file.string() +
-                    "': " + std::strerror(err));
-    };
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f)
-        throw Error("cannot write configuration file '" + file.string() +
-                    "': " + std::strerror(errno));
-    const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-    int err = written ? 0 : errno;
-    if (std::fclose(f) != 0 && err == 0)
-        err = errno;
-    if (!written || err != 0)
-        fail(err != 0 ? err : EIO);
-    std::error_code ec;
-    std::filesystem::rename(tmp, file, ec);
-    if (ec)
-        fail(ec.value());
+    writeFileAtomically(file, toPlf(), "configuration file");
 }
 
 bool ParameterList::operator==(const ParameterList& other) const {

@@ -1,3 +1,3 @@
 te_add_module(core
-  SOURCES Log.cpp Stats.cpp
+  SOURCES AtomicFile.cpp Log.cpp Stats.cpp
   PUBLIC_LIBS Threads::Threads opencv_core)

@@ -83,8 +83,10 @@ TEST(GetError, UnwritableFileNamesPathAndOsReason) {
         pl.save("no/such/dir/out.plf");
         FAIL();
     } catch (const te::Error& e) {
-        EXPECT_EQ(std::string(e.what()), "cannot write configuration file 'no/such/dir/out.plf': " +
-                                             std::string(std::strerror(ENOENT)));
+        EXPECT_EQ(std::string(e.what()),
+                  "configuration file: cannot write 'no/such/dir/out.plf': " +
+                      std::string(std::strerror(ENOENT)) +
+                      "; check that the folder exists and is writable");
     }
 }
 

@@ -77,7 +77,7 @@ TEST(TrackCommandTest, PhotoGivesTheSixIdsAsJson) {
     EXPECT_THAT(r.out, HasSubstr("tracking (ms per frame)"));
     // Renamed into place: no temporary file left beside it.
     for (const auto& e : std::filesystem::directory_iterator(out.parent_path()))
-        EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+        EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << e.path();
 }
 
 TEST(TrackCommandTest, SyntheticFramesWithABoardLine) {
