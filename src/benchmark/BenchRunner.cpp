@@ -95,11 +95,13 @@ private:
             m_o.frames > 0 ? m_o.warmup + m_o.frames : std::numeric_limits<std::int64_t>::max();
         std::int64_t measured = 0;
         std::size_t markerSum = 0;
+        std::int64_t rssWarm = 0, rssMid = 0;
         m_measureStart = 0;
         double measureEnd = 0;
         for (std::int64_t i = 0; i < total; ++i) {
             if (i == m_o.warmup) {
                 app.stats().clear();
+                rssWarm = residentKiB();
                 m_measureStart = nowSeconds();
             }
             const double t0 = nowSeconds();
@@ -113,6 +115,8 @@ private:
             app.stats().add(frameStage, (t1 - t0) * 1e3);
             if (i == 0 && r.benchCase != BenchCase::Streaming)
                 app.setPaused(true); // App reads no more frames: the still cases
+            if (m_o.frames > 1 && i == m_o.warmup + m_o.frames / 2)
+                rssMid = residentKiB(); // with the end: growth late in the run, not settling
             if (i >= m_o.warmup) {
                 ++measured;
                 markerSum += app.markersFound();
@@ -122,6 +126,7 @@ private:
             if (m_o.seconds > 0 && m_measureStart > 0 && t1 - m_measureStart >= m_o.seconds)
                 break;
         }
+        const std::int64_t rssEnd = residentKiB();
         nlohmann::json stages = nlohmann::json::object();
         const auto summary = app.stats().summary();
         for (const char* name : kStages)
@@ -143,7 +148,10 @@ private:
             {"seconds", seconds},
             {"fps", seconds > 0 ? static_cast<double>(measured) / seconds : 0.0},
             {"markers_per_frame", static_cast<double>(markerSum) / static_cast<double>(measured)},
-            {"rss_end_kib", residentKiB()},
+            // Growth over the measured frames: the steady state should not grow.
+            {"rss_after_warmup_kib", rssWarm},
+            {"rss_halfway_kib", rssMid},
+            {"rss_end_kib", rssEnd},
             {"stages", stages}};
     }
 

@@ -18,7 +18,7 @@ endif()
 te_add_module(benchmark
   SOURCES BenchApp.cpp BenchRunner.cpp ConversionBench.cpp TrackingBench.cpp SystemInfo.cpp
           Report.cpp Charts.cpp ReportFiles.cpp Progress.cpp
-  PUBLIC_LIBS thirdeye::app thirdeye::effects nlohmann_json::nlohmann_json opencv_core
+  PUBLIC_LIBS thirdeye::app thirdeye::effects thirdeye::core nlohmann_json::nlohmann_json opencv_core
   PRIVATE_LIBS thirdeye::tracking thirdeye::input thirdeye::markers thirdeye::platform
                opencv_imgproc opencv_aruco opencv_calib3d)
 set_source_files_properties(SystemInfo.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -53,11 +53,13 @@ std::string markdownReport(const nlohmann::json& r) {
       << " MiB at the end |\n\n";
 
     o << "## Frames per second and per-stage times\n\n"
-      << "Median / 95th percentile, milliseconds per frame; `frame` is the whole step.\n\n"
-      << "| case | objects | mode | fps | frame |";
+      << "Median / 95th percentile, milliseconds per frame; `frame` is the whole step. RSS "
+         "growth: resident memory at the end of the measured frames minus after the "
+         "warm-up.\n\n"
+      << "| case | objects | mode | fps | RSS growth KiB | frame |";
     for (const auto& st : reportedStages())
         o << " " << st << " |";
-    o << "\n|---|---:|---|---:|---:|";
+    o << "\n|---|---:|---|---:|---:|---:|";
     for (std::size_t i = 0; i < reportedStages().size(); ++i)
         o << "---:|";
     o << "\n";
@@ -70,7 +72,11 @@ std::string markdownReport(const nlohmann::json& r) {
     for (const auto& run : r["runs"]) {
         o << "| " << str(run, "case") << " | " << run["objects"].get<int>() << " | "
           << str(run, "mode") << " | " << num(run["fps"].get<double>(), 1) << " | "
-          << cell(run["stages"], "frame") << " |";
+          << (run.contains("rss_after_warmup_kib")
+                  ? std::to_string(run["rss_end_kib"].get<std::int64_t>() -
+                                   run["rss_after_warmup_kib"].get<std::int64_t>())
+                  : std::string("–"))
+          << " | " << cell(run["stages"], "frame") << " |";
         for (const auto& st : reportedStages())
             o << " " << cell(run["stages"], st) << " |";
         o << "\n";

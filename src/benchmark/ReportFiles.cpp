@@ -1,10 +1,6 @@
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <thirdeye/app/Sink.hpp>
 #include <thirdeye/benchmark/Report.hpp>
-#include <thirdeye/core/Error.hpp>
-#include <utility>
+#include <thirdeye/core/AtomicFile.hpp>
 
 namespace te::bench {
 
@@ -16,36 +12,16 @@ std::vector<std::filesystem::path> writeReport(const nlohmann::json& results,
                                                const std::filesystem::path& dir,
                                                const std::string& option) {
     prepareReportDirectory(dir, option);
-    // Everything is formatted before the first file is touched.
-    const std::vector<std::pair<std::string, std::string>> files = {
-        {"bench.json", results.dump(2) + "\n"},
-        {"bench.md", markdownReport(results)},
-        {"bench-fps.svg", fpsChartSvg(results)},
-        {"bench-stages.svg", stagesChartSvg(results)},
-    };
+    // All four or none: formatted first, then written to temporaries, then renamed.
+    AtomicFiles files;
+    files.add(dir / "bench.json", results.dump(2) + "\n");
+    files.add(dir / "bench.md", markdownReport(results));
+    files.add(dir / "bench-fps.svg", fpsChartSvg(results));
+    files.add(dir / "bench-stages.svg", stagesChartSvg(results));
+    files.commit(option);
     std::vector<std::filesystem::path> written;
-    for (const auto& [name, text] : files) {
-        const auto file = dir / name;
-        const auto partial = partialName(file);
-        {
-            std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-            out << text;
-            out.close();
-            if (!out) {
-                std::error_code ec;
-                std::filesystem::remove(partial, ec);
-                throw Error(option + ": cannot write '" + file.string() +
-                            "': " + std::strerror(errno));
-            }
-        }
-        std::error_code ec;
-        std::filesystem::rename(partial, file, ec);
-        if (ec) {
-            std::filesystem::remove(partial, ec);
-            throw Error(option + ": cannot write '" + file.string() + "': " + ec.message());
-        }
-        written.push_back(file);
-    }
+    for (const auto& f : files.files())
+        written.push_back(f.first);
     return written;
 }
 

@@ -1,6 +1,6 @@
 // The outputs of `thirdeye bench` from its JSON results: a Markdown report,
 // two SVG charts (written by hand, no dependency) and the files in the
-// output folder, each written to a temporary name and renamed into place.
+// output folder, written to temporary names and renamed into place together.
 //
 //   bench.json        every figure (BenchRunner.hpp)
 //   bench.md          the tables
@@ -22,8 +22,8 @@ std::string stagesChartSvg(const nlohmann::json& results);
 /// Creates `dir` if needed and checks a file can be written in it; throws
 /// te::Error naming `option` (e.g. "--out") otherwise. Call before a long run.
 void prepareReportDirectory(const std::filesystem::path& dir, const std::string& option);
-/// Writes the four files into `dir`; returns their paths. Each file appears
-/// complete or not at all.
+/// Writes the four files into `dir` (te::AtomicFiles: all four complete, or
+/// none); returns their paths.
 std::vector<std::filesystem::path> writeReport(const nlohmann::json& results,
                                                const std::filesystem::path& dir,
                                                const std::string& option);

@@ -70,7 +70,7 @@ TEST(BenchReport, MarkdownHasARowPerRun) {
     const std::string md = markdownReport(results());
     EXPECT_NE(md.find("| Test CPU (2 cores) |"), std::string::npos);
     EXPECT_NE(md.find("| revision | abc123 |"), std::string::npos);
-    EXPECT_NE(md.find("| still | 10 | sequential | 10.0 | 35.00 / 42.00 |"), std::string::npos)
+    EXPECT_NE(md.find("| still | 10 | sequential | 10.0 | – | 35.00 / 42.00 |"), std::string::npos)
         << md;
     EXPECT_NE(md.find("| 1 | 100.0 | 130.0 | 1.30x |"), std::string::npos);
     EXPECT_EQ(count(md, "| streaming |"), 6u);
