@@ -11,9 +11,9 @@ namespace {
 
 // The stages reported, in pipeline order (App's "render" overlaps the
 // last three and is left out).
-const char* const kStages[] = {"input",         "conversion",  "tracking",  "upload",
-                               "background",    "shadow pass", "main pass", "readback",
-                               "pipeline wait", "frame"};
+const char* const kStages[] = {"input",      "conversion",    "tracking",  "upload",
+                               "background", "shadow pass",   "main pass", "readback",
+                               "present",    "pipeline wait", "frame"};
 
 struct Run {
     BenchCase benchCase;
@@ -80,6 +80,8 @@ private:
         app.addOverride("input.size.height=" + std::to_string(m_o.size.height));
         if (m_o.headless)
             app.addOverride("screen.mode=headless");
+        else
+            app.addOverride("screen.vsync=false"); // the display's rate is not what is measured
         app.setup();
         if (gl.is_null()) {
             const GlInfo& info = app.context().info();

@@ -11,8 +11,8 @@ namespace te::bench {
 namespace {
 
 const char* const kCaseColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
-const char* const kStageColours[] = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2",
-                                     "#59a14f", "#edc948", "#b07aa1", "#ff9da7"};
+const char* const kStageColours[] = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f",
+                                     "#edc948", "#b07aa1", "#ff9da7", "#9c755f"};
 
 std::string fmt(double v) {
     char b[32];
@@ -193,7 +193,7 @@ std::string stagesChartSvg(const nlohmann::json& r) {
             const double ya = y1 - (y1 - y0) * (acc + ms) / top, yb = y1 - (y1 - y0) * acc / top;
             o << "<rect x=\"" << bx << "\" y=\"" << fmt(ya) << "\" width=\"" << barW
               << "\" height=\"" << fmt(std::max(0.0, yb - ya)) << "\" fill=\""
-              << kStageColours[s % 8] << "\"><title>" << escape(stages[s]) << ": " << fmt(ms)
+              << kStageColours[s % 9] << "\"><title>" << escape(stages[s]) << ": " << fmt(ms)
               << " ms</title></rect>\n";
             acc += ms;
         }
@@ -211,7 +211,7 @@ std::string stagesChartSvg(const nlohmann::json& r) {
         const std::size_t k = stages.size() - 1 - s; // legend top-down like the stack
         const int ly = y0 + 10 + 20 * static_cast<int>(s);
         o << "<rect x=\"" << x1 + 15 << "\" y=\"" << ly - 9
-          << "\" width=\"14\" height=\"14\" fill=\"" << kStageColours[k % 8] << "\"/>\n<text x=\""
+          << "\" width=\"14\" height=\"14\" fill=\"" << kStageColours[k % 9] << "\"/>\n<text x=\""
           << x1 + 35 << "\" y=\"" << ly + 3 << "\">" << escape(stages[k]) << "</text>\n";
     }
     o << "<text x=\"" << w / 2 << "\" y=\"" << h - 8 << "\" text-anchor=\"middle\" fill=\"#555\">"

@@ -22,7 +22,7 @@ std::string str(const nlohmann::json& j, const char* key) {
 const std::vector<std::string>& reportedStages() {
     static const std::vector<std::string> s = {"input",     "conversion", "tracking",
                                                "upload",    "background", "shadow pass",
-                                               "main pass", "readback"};
+                                               "main pass", "readback",   "present"};
     return s;
 }
 
