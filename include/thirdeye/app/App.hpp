@@ -142,7 +142,9 @@ protected:
     /// Markers the tracker found in the current frame.
     const std::vector<MarkerInfo>& markers() const;
     /// The tracker. With app.pipeline it runs on the pipeline's worker
-    /// thread: use markers() and projection(), not the tracker's own state.
+    /// thread: use markers() and projection(), not the tracker's own state
+    /// (camera() is safe while the frame size stays the same: the tracker
+    /// rescales it only when the size changes).
     Tracker& tracker() { return *m_tracker; }
     const CameraModel& camera() const { return m_tracker->camera(); }
     /// The camera's OpenGL projection (tracker.near/far); pair with a
