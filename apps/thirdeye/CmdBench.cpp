@@ -84,7 +84,8 @@ int runBench(const BenchArgs& a) {
     }
     // --quick: a few frames of everything, small, for CI and a first look.
     o.size = !a.size.empty() ? parseSize(a.size) : a.quick ? cv::Size(640, 360) : o.size;
-    o.frames = a.frames >= 0 ? a.frames : a.quick ? 3 : o.frames;
+    // --seconds alone measures for that long (no frame cap).
+    o.frames = a.frames >= 0 ? a.frames : a.seconds > 0 ? 0 : a.quick ? 3 : o.frames;
     o.warmup = a.warmup >= 0 ? a.warmup : a.quick ? 2 : o.warmup;
     o.comparisonFrames = a.comparisonFrames > 0 ? a.comparisonFrames
                          : a.quick              ? 3
@@ -170,7 +171,7 @@ Command addBenchCommand(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--frames", a->frames,
                     "Measured frames per run (default 60; --quick: 3); with --seconds, a cap "
-                    "(0: none)")
+                    "(default: none)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--seconds", a->seconds, "Measure each run for this many seconds")
         ->check(CLI::NonNegativeNumber);
