@@ -1,3 +1,5 @@
+#include "LeakCheck.hpp"
+
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 #include <map>
@@ -244,6 +246,7 @@ struct EglContext::Impl {
             why = platformName + ": eglMakeCurrent failed: " + lastEglError();
             return false;
         }
+        platform::pinGlDriversForLeakCheck();
         const char* vendor = eglQueryString(d, EGL_VENDOR);
         platformName = "EGL " + std::to_string(major) + "." + std::to_string(minor) + " " +
                        platformName + " (" + (vendor ? vendor : "?") + ")";

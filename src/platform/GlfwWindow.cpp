@@ -1,3 +1,5 @@
+#include "LeakCheck.hpp"
+
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/platform/GlfwWindow.hpp>
 
@@ -172,6 +174,7 @@ GlfwWindow::GlfwWindow(const WindowOptions& options, bool debug)
     glfwSetScrollCallback(m_impl->window, &Dispatch::scroll);
     glfwSetFramebufferSizeCallback(m_impl->window, &Dispatch::resize);
     glfwMakeContextCurrent(m_impl->window);
+    platform::pinGlDriversForLeakCheck();
     glfwSwapInterval(options.vsync ? 1 : 0);
     try {
         queryInfo("GLFW " + std::string(glfwGetVersionString()));
