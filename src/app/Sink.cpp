@@ -10,12 +10,6 @@
 
 namespace te {
 
-std::filesystem::path partialName(const std::filesystem::path& file) {
-    auto p = file;
-    p.replace_filename(file.stem().string() + ".partial" + file.extension().string());
-    return p;
-}
-
 void prepareOutputFile(const std::filesystem::path& file, const std::string& key) {
     if (file.empty())
         throw Error(key + ": the file name is empty");
@@ -30,7 +24,7 @@ void prepareOutputFile(const std::filesystem::path& file, const std::string& key
     if (std::filesystem::is_directory(file, ec))
         throw Error(key + ": cannot write '" + file.string() + "': it is a directory");
     // Try the temporary name now, so a bad path fails before any work.
-    const auto probe = partialName(file);
+    const auto probe = partialPath(file);
     {
         std::ofstream out(probe, std::ios::binary | std::ios::trunc);
         if (!out)
@@ -42,29 +36,21 @@ void prepareOutputFile(const std::filesystem::path& file, const std::string& key
 void writeImageFile(const std::filesystem::path& file, const cv::Mat& image,
                     const std::string& key) {
     prepareOutputFile(file, key);
-    const auto partial = partialName(file);
+    PendingFile pending(file, key);
     bool ok = false;
     try {
-        ok = cv::imwrite(partial.string(), image);
+        ok = cv::imwrite(pending.temp().string(), image);
     } catch (const cv::Exception& e) {
-        std::error_code ec;
-        std::filesystem::remove(partial, ec);
         throw Error(key + ": cannot write '" + file.string() + "': " + e.err);
     }
-    std::error_code ec;
-    if (!ok) {
-        std::filesystem::remove(partial, ec);
+    if (!ok)
         throw Error(key + ": cannot write '" + file.string() +
                     "' (OpenCV has no encoder for its extension?)");
-    }
-    std::filesystem::rename(partial, file, ec);
-    if (ec)
-        throw Error(key + ": cannot rename '" + partial.string() + "' to '" + file.string() +
-                    "': " + ec.message());
+    pending.commit();
 }
 
 VideoSink::VideoSink(std::filesystem::path file, double fps, std::string codec)
-    : m_file(std::move(file)), m_partial(partialName(m_file)), m_fps(fps > 0 ? fps : 30),
+    : m_file(std::move(file)), m_pending(m_file, "output.video"), m_fps(fps > 0 ? fps : 30),
       m_codec(std::move(codec)) {
     prepareOutputFile(m_file, "output.video");
     if (m_codec.size() != 4)
@@ -75,11 +61,9 @@ VideoSink::~VideoSink() {
     if (m_closed)
         return;
     // Not closed: an error or an interruption. Leave nothing behind that
-    // could pass for a finished video.
+    // could pass for a finished video (m_pending removes the temporary).
     if (m_writer)
         m_writer->release();
-    std::error_code ec;
-    std::filesystem::remove(m_partial, ec);
 }
 
 void VideoSink::write(const cv::Mat& bgr) {
@@ -89,7 +73,7 @@ void VideoSink::write(const cv::Mat& bgr) {
         const int fourcc = cv::VideoWriter::fourcc(m_codec[0], m_codec[1], m_codec[2], m_codec[3]);
         bool ok = false;
         try {
-            ok = m_writer->open(m_partial.string(), fourcc, m_fps, m_size, true);
+            ok = m_writer->open(m_pending.temp().string(), fourcc, m_fps, m_size, true);
         } catch (const cv::Exception& e) {
             throw Error("output.video: cannot open '" + m_file.string() + "': " + e.err);
         }
@@ -111,11 +95,7 @@ void VideoSink::close() {
         return;
     }
     m_writer->release();
-    std::error_code ec;
-    std::filesystem::rename(m_partial, m_file, ec);
-    if (ec)
-        throw Error("output.video: cannot rename '" + m_partial.string() + "' to '" +
-                    m_file.string() + "': " + ec.message());
+    m_pending.commit();
     m_closed = true;
 }
 

@@ -17,6 +17,7 @@
 #include <memory>
 #include <opencv2/core/mat.hpp>
 #include <string>
+#include <thirdeye/core/AtomicFile.hpp>
 
 namespace cv {
 class VideoWriter;
@@ -46,7 +47,8 @@ public:
     std::int64_t framesWritten() const { return m_frames; }
 
 private:
-    std::filesystem::path m_file, m_partial;
+    std::filesystem::path m_file;
+    PendingFile m_pending; // the video is written under its temporary name
     double m_fps;
     std::string m_codec;
     std::unique_ptr<cv::VideoWriter> m_writer;
@@ -69,12 +71,11 @@ private:
     int m_next;
 };
 
-/// "dir/name.partial.ext": the temporary name a file is written under.
-std::filesystem::path partialName(const std::filesystem::path& file);
 /// Creates the parent directory of `file` and checks it can be written;
 /// throws te::Error "<key>: cannot write '<file>': <reason>".
 void prepareOutputFile(const std::filesystem::path& file, const std::string& key);
-/// Writes an image (format from the extension) through partialName() and a rename.
+/// Writes an image (format from the extension) through its temporary name
+/// (te::partialPath) and a rename.
 void writeImageFile(const std::filesystem::path& file, const cv::Mat& image,
                     const std::string& key);
 
