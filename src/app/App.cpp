@@ -330,6 +330,10 @@ bool App::nextPipelined() {
     return true;
 }
 
+const BoardPose& App::boardPose() const {
+    return m_item ? m_item->result.board : m_tracker->lastBoardPose();
+}
+
 glm::mat4 App::projection() const {
     return m_item ? m_item->projection : m_tracker->projectionMatrix();
 }

@@ -52,8 +52,7 @@ protected:
         }
         const LightEstimate& e = m_light.estimate();
         glm::mat4 view;
-        const bool anchored =
-            m_anchor.update(markers(), tracker().lastBoardPose(), view, m_placements);
+        const bool anchored = m_anchor.update(markers(), boardPose(), view, m_placements);
         if (m_readout)
             drawReadout(e, anchored ? &view : nullptr);
         drawBackground();

@@ -36,7 +36,7 @@ protected:
         drawBackground();
         const glm::mat4 turn = m_object.turn(elapsed);
         glm::mat4 view;
-        if (m_anchor.update(markers(), tracker().lastBoardPose(), view, m_placements)) {
+        if (m_anchor.update(markers(), boardPose(), view, m_placements)) {
             ScopedTimer t(stats(), m_stage);
             // The cube (cubemap mode, reflections) is made from the BGR image.
             const bool cube = m_options.mode == RefractionMode::Cubemap || m_options.reflection;

@@ -42,7 +42,7 @@ protected:
         drawBackground();
         const glm::mat4 turn = m_object.turn(elapsed);
         glm::mat4 view;
-        if (m_anchor.update(markers(), tracker().lastBoardPose(), view, m_placements)) {
+        if (m_anchor.update(markers(), boardPose(), view, m_placements)) {
             ScopedTimer t(stats(), m_shadowStage);
             m_scene->draw(m_object, m_placements, turn, projection(), view, m_options.light,
                           m_light.estimate(), m_anchor);

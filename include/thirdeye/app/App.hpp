@@ -141,6 +141,9 @@ protected:
     Overlay overlay();
     /// Markers the tracker found in the current frame.
     const std::vector<MarkerInfo>& markers() const;
+    /// The board pose of the current frame (tracker.board; found = false
+    /// without a board), safe with app.pipeline like markers().
+    const BoardPose& boardPose() const;
     /// The tracker. With app.pipeline it runs on the pipeline's worker
     /// thread: use markers() and projection(), not the tracker's own state
     /// (camera() is safe while the frame size stays the same: the tracker
