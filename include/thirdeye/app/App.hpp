@@ -145,7 +145,7 @@ protected:
     /// without a board), safe with app.pipeline like markers().
     const BoardPose& boardPose() const;
     /// The tracker. With app.pipeline it runs on the pipeline's worker
-    /// thread: use markers() and projection(), not the tracker's own state
+    /// thread: use markers(), boardPose() and projection(), not the tracker's own state
     /// (camera() is safe while the frame size stays the same: the tracker
     /// rescales it only when the size changes).
     Tracker& tracker() { return *m_tracker; }
