@@ -1,7 +1,9 @@
 #include "Demos.hpp"
 
 #include <algorithm>
+#include <thirdeye/app/Parameters.hpp>
 #include <thirdeye/core/Error.hpp>
+#include <thirdeye/effects/EffectsOptions.hpp>
 
 namespace te::demos {
 
@@ -27,6 +29,12 @@ DemoInfo find(std::string_view name) {
         known += (known.empty() ? "" : ", ") + d.name;
     }
     throw Error("demo: unknown demo '" + std::string(name) + "'; known demos: " + known);
+}
+
+Schema documentedSchema() {
+    Schema s = frameworkSchema();
+    declareEffectsParameters(s);
+    return s;
 }
 
 } // namespace te::demos

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 #include <thirdeye/app/App.hpp>
+#include <thirdeye/config/Schema.hpp>
 #include <vector>
 
 namespace te::demos {
@@ -24,5 +25,10 @@ struct DemoInfo {
 std::vector<DemoInfo> all();
 /// The demo called `name`; throws te::Error listing the known names.
 DemoInfo find(std::string_view name);
+
+/// What `thirdeye config` prints and docs/configuration.md documents: the
+/// framework's parameters and those of the feature modules the demos use
+/// (the effects).
+Schema documentedSchema();
 
 } // namespace te::demos

@@ -12,7 +12,8 @@ foreach(_src IN LISTS _te_cmd_sources)
 endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/Commands.inc CONTENT "${_te_cmd_list}")
 
+add_subdirectory(bench)
 te_add_executable(thirdeye SOURCES main.cpp ${_te_cmd_sources}
-  LIBS thirdeye::thirdeye CLI11::CLI11 nlohmann_json::nlohmann_json)
+  LIBS thirdeye::thirdeye te_bench_harness CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(thirdeye PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 install(TARGETS thirdeye RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

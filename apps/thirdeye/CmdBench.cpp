@@ -8,9 +8,9 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
-#include <thirdeye/benchmark/BenchRunner.hpp>
-#include <thirdeye/benchmark/Progress.hpp>
-#include <thirdeye/benchmark/Report.hpp>
+#include <bench/BenchRunner.hpp>
+#include <bench/Progress.hpp>
+#include <bench/Report.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
 

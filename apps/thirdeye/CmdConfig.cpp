@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <Demos.hpp>
 #include <thirdeye/app/Parameters.hpp>
 #include <thirdeye/config/Schema.hpp>
 #include <vector>
@@ -51,7 +52,7 @@ Command addConfigCommand(CLI::App& app) {
     cmd->require_subcommand(0, 1);
 
     return {cmd, [cmd, check, args]() -> int {
-                const Schema schema = frameworkSchema();
+                const Schema schema = demos::documentedSchema();
                 if (args->defaults) {
                     std::cout << schema.defaultsText();
                     return 0;

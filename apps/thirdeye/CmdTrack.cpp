@@ -27,6 +27,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <Demos.hpp>
 #include <thirdeye/app/Parameters.hpp>
 #include <thirdeye/config/Schema.hpp>
 #include <thirdeye/core/AtomicFile.hpp>
@@ -186,7 +187,7 @@ int runTrack(const TrackArgs& a) {
     classify(a.inputs, configs, overrides);
     overrides.insert(overrides.end(), a.overrides.begin(), a.overrides.end());
 
-    Schema schema = frameworkSchema();
+    Schema schema = demos::documentedSchema();
     if (!schema.find("input.mode"))
         declareInputParameters(schema);
     if (!schema.find("tracker.backend"))

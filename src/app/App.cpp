@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <iostream>
 #include <opencv2/imgproc.hpp>
+#include "AppState.hpp"
+
 #include <thirdeye/app/App.hpp>
 #include <thirdeye/app/Parameters.hpp>
 #include <thirdeye/core/Error.hpp>
@@ -15,76 +17,92 @@
 
 namespace te {
 
-namespace {
-
-std::string lowerExtension(const std::filesystem::path& p) {
-    std::string e = p.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return e;
-}
-
-} // namespace
-
-std::vector<std::string> AppArguments::allOverrides() const {
-    std::vector<std::string> out = overrides;
-    if (frames)
-        out.push_back("app.frames=" + std::to_string(*frames));
-    if (headless)
-        out.push_back("screen.mode=headless");
-    if (output) {
-        const std::string path = output->string();
-        const std::string ext = lowerExtension(*output);
-        // Quote the value: paths may hold characters .plf gives a meaning to.
-        auto quoted = [&] {
-            std::string q = "\"";
-            for (char c : path) {
-                if (c == '"' || c == '\\')
-                    q += '\\';
-                q += c;
-            }
-            return q + "\"";
-        };
-        if (ext == ".mp4" || ext == ".avi" || ext == ".mkv" || ext == ".mov")
-            out.push_back("output.video=" + quoted());
-        else if ((ext == ".png" || ext == ".jpg") && path.find('%') != std::string::npos)
-            out.push_back("output.images=" + quoted());
-        else if (ext == ".png" || ext == ".jpg")
-            out.push_back("output.still=" + quoted());
-        else
-            throw Error("--output '" + path +
-                        "': unknown kind of file; use .mp4, .avi, .mkv or .mov for a video, .png "
-                        "for a still of the last frame, or a pattern with %d (frame_%04d.png) for "
-                        "a PNG sequence");
-    }
-    return out;
-}
-
-App::App() = default;
+App::App() : d(std::make_unique<State>()) {}
 App::~App() = default;
 
 void App::setArguments(AppArguments args) {
-    m_args = std::move(args);
+    d->args = std::move(args);
 }
 void App::addConfigFile(const std::filesystem::path& file) {
-    m_args.configFiles.push_back(file);
+    d->args.configFiles.push_back(file);
 }
 void App::addOverride(const std::string& assignment) {
-    m_args.overrides.push_back(assignment);
+    d->args.overrides.push_back(assignment);
+}
+
+void App::setStopFlag(const std::atomic<bool>* flag) {
+    d->stopFlag = flag;
+}
+double App::fps() const {
+    return d->fps;
+}
+void App::setFpsLimit(double fps) {
+    d->minInterval = fps > 0 ? 1.0 / fps : 0.0;
+}
+void App::requestQuit() {
+    d->quit = true;
+}
+void App::setPaused(bool paused) {
+    d->paused = paused;
+}
+bool App::paused() const {
+    return d->paused;
+}
+std::int64_t App::framesRendered() const {
+    return d->framesRendered;
+}
+const ParameterList& App::config() const {
+    return d->config;
+}
+const Schema& App::schema() const {
+    return d->schema;
+}
+const AppOptions& App::options() const {
+    return d->options;
+}
+Stats& App::stats() {
+    return d->stats;
+}
+const Frame& App::frame() const {
+    return *d->shown;
+}
+Tracker& App::tracker() {
+    return *d->tracker;
+}
+const CameraModel& App::camera() const {
+    return d->tracker->camera();
+}
+FrameSource& App::input() {
+    return *d->source;
+}
+Background& App::background() {
+    return *d->background;
+}
+GlContext& App::context() {
+    return *d->context;
+}
+const RenderOptions& App::renderOptions() const {
+    return d->render;
+}
+double App::lastUploadMs() const {
+    return d->lastUploadMs;
+}
+cv::Size App::targetSize() const {
+    return d->target ? d->target->size() : cv::Size();
 }
 
 void App::configure() {
-    m_schema = frameworkSchema();
+    d->schema = frameworkSchema();
     // The input and tracker groups belong in frameworkSchema() (Parameters.cpp);
     // until their modules are listed there, the app adds them itself.
-    if (!m_schema.find("input.mode"))
-        declareInputParameters(m_schema);
-    if (!m_schema.find("tracker.backend"))
-        declareTrackerParameters(m_schema);
-    declareParameters(m_schema);
-    m_config = loadConfiguration(m_schema, m_args.configFiles, m_args.allOverrides());
-    m_options = appOptions(m_config);
-    m_render = te::renderOptions(m_config);
+    if (!d->schema.find("input.mode"))
+        declareInputParameters(d->schema);
+    if (!d->schema.find("tracker.backend"))
+        declareTrackerParameters(d->schema);
+    declareParameters(d->schema);
+    d->config = loadConfiguration(d->schema, d->args.configFiles, d->args.allOverrides());
+    d->options = appOptions(d->config);
+    d->render = te::renderOptions(d->config);
 }
 
 int App::run() {
@@ -96,17 +114,17 @@ int App::run() {
 }
 
 void App::setup() {
-    if (m_setUp)
+    if (d->setUp)
         return;
     configure();
-    m_input = m_stats.stage("input");
-    m_conversion = m_stats.stage("conversion");
-    m_tracking = m_stats.stage("tracking");
-    m_upload = m_stats.stage("upload");
-    m_renderStage = m_stats.stage("render");
+    d->input = d->stats.stage("input");
+    d->conversion = d->stats.stage("conversion");
+    d->tracking = d->stats.stage("tracking");
+    d->upload = d->stats.stage("upload");
+    d->renderStage = d->stats.stage("render");
 
-    m_context = createGlContext(m_options.context);
-    m_context->setCallbacks({
+    d->context = createGlContext(d->options.context);
+    d->context->setCallbacks({
         .key = [this](Key k, KeyAction a, int mods) { onKey(k, a, mods); },
         .mouseButton = [this](MouseButton b, bool p, double x,
                               double y) { onMouseButton(b, p, x, y); },
@@ -114,41 +132,41 @@ void App::setup() {
         .scroll = [this](double dx, double dy) { onScroll(dx, dy); },
         .resize = {},
     });
-    logInfo("OpenGL: " + m_context->info().renderer + ", " + m_context->info().version + " (" +
-            m_context->info().platform + ")");
+    logInfo("OpenGL: " + d->context->info().renderer + ", " + d->context->info().version + " (" +
+            d->context->info().platform + ")");
 
-    const InputOptions inputOpts = inputOptions(m_config);
-    m_source = makeFrameSource(inputOpts);
+    const InputOptions inputOpts = inputOptions(d->config);
+    d->source = makeFrameSource(inputOpts);
     if (!readFrame()) {
-        const SourceInfo info = m_source->info();
+        const SourceInfo info = d->source->info();
         throw Error("input: " + info.name + " delivered no frame" +
-                    (m_source->error().empty() ? std::string() : ": " + m_source->error()));
+                    (d->source->error().empty() ? std::string() : ": " + d->source->error()));
     }
-    m_pendingFrame = true;
+    d->pendingFrame = true;
 
-    const TrackerOptions trackerOpts = trackerOptions(m_config);
-    CameraModel camera = (trackerOpts.calibrationFile.empty() && m_frame.truth)
-                             ? CameraModel(m_frame.truth->camera, "the synthetic input's camera")
+    const TrackerOptions trackerOpts = trackerOptions(d->config);
+    CameraModel camera = (trackerOpts.calibrationFile.empty() && d->frame.truth)
+                             ? CameraModel(d->frame.truth->camera, "the synthetic input's camera")
                              : trackerCamera(trackerOpts);
-    m_tracker = makeTracker(trackerOpts, camera);
+    d->tracker = makeTracker(trackerOpts, camera);
 
-    cv::Size size = m_frame.size;
-    if (m_render.width > 0 || m_render.height > 0) {
-        if (m_render.width == 0 || m_render.height == 0)
+    cv::Size size = d->frame.size;
+    if (d->render.width > 0 || d->render.height > 0) {
+        if (d->render.width == 0 || d->render.height == 0)
             throw Error("render.width and render.height: set both (or neither, to render at the "
                         "input's size " +
                         std::to_string(size.width) + "x" + std::to_string(size.height) + ")");
-        size = {m_render.width, m_render.height};
+        size = {d->render.width, d->render.height};
     }
-    m_target = std::make_unique<Framebuffer>(FramebufferOptions{
-        .size = size, .depth = DepthAttachment::Renderbuffer, .samples = m_render.samples});
-    m_background = std::make_unique<Background>(m_render.background);
-    if (m_render.undistort) {
-        const CameraModel scaled = camera.scaledTo(m_frame.size);
+    d->target = std::make_unique<Framebuffer>(FramebufferOptions{
+        .size = size, .depth = DepthAttachment::Renderbuffer, .samples = d->render.samples});
+    d->background = std::make_unique<Background>(d->render.background);
+    if (d->render.undistort) {
+        const CameraModel scaled = camera.scaledTo(d->frame.size);
         if (scaled.hasDistortion()) {
             cv::Mat m1, m2;
             scaled.undistortMaps(m1, m2, CV_32FC1);
-            m_background->setUndistortion(m1, m2);
+            d->background->setUndistortion(m1, m2);
         } else {
             logInfo("render.undistort: the camera (" + scaled.origin() +
                     ") has no distortion; drawing the image as it is");
@@ -156,152 +174,152 @@ void App::setup() {
     }
     openOutputs();
     // Optional stages appear in the table only when they run.
-    if (!m_sinks.empty()) {
-        m_readback = m_stats.stage("readback");
-        m_outputStage = m_stats.stage("output");
+    if (!d->sinks.empty()) {
+        d->readback = d->stats.stage("readback");
+        d->outputStage = d->stats.stage("output");
     }
-    if (m_context->isWindow())
-        m_present = m_stats.stage("present");
-    if (m_options.pipeline)
-        m_wait = m_stats.stage("pipeline wait");
-    setFpsLimit(m_options.fpsLimit);
-    m_setUp = true;
-    m_startTime = nowSeconds();
+    if (d->context->isWindow())
+        d->present = d->stats.stage("present");
+    if (d->options.pipeline)
+        d->wait = d->stats.stage("pipeline wait");
+    setFpsLimit(d->options.fpsLimit);
+    d->setUp = true;
+    d->startTime = nowSeconds();
     initialize();
 }
 
 void App::openOutputs() {
-    const OutputOptions& o = m_options.output;
+    const OutputOptions& o = d->options.output;
     if (!o.video.empty()) {
         double fps = o.fps;
         if (fps <= 0)
-            fps = m_source->info().fps;
-        m_sinks.push_back(std::make_unique<VideoSink>(o.video, fps > 0 ? fps : 30, o.codec));
+            fps = d->source->info().fps;
+        d->sinks.push_back(std::make_unique<VideoSink>(o.video, fps > 0 ? fps : 30, o.codec));
     }
     if (!o.images.empty())
-        m_sinks.push_back(std::make_unique<ImageSequenceSink>(o.images));
+        d->sinks.push_back(std::make_unique<ImageSequenceSink>(o.images));
     if (!o.still.empty())
         prepareOutputFile(o.still, "output.still");
 }
 
 bool App::readFrame() {
-    ScopedTimer t(m_stats, m_input);
-    if (m_source->read(m_frame))
+    ScopedTimer t(d->stats, d->input);
+    if (d->source->read(d->frame))
         return true;
-    if (m_source->state() == SourceState::Failed)
-        throw Error("input: " + m_source->info().name + ": " + m_source->error());
+    if (d->source->state() == SourceState::Failed)
+        throw Error("input: " + d->source->info().name + ": " + d->source->error());
     return false;
 }
 
 const std::vector<MarkerInfo>& App::markers() const {
     static const std::vector<MarkerInfo> none;
-    return m_markers ? *m_markers : none;
+    return d->markers ? *d->markers : none;
 }
 
 bool App::step() {
-    if (!m_setUp)
+    if (!d->setUp)
         throw Error("App::step() called before App::setup()");
-    if (m_finished)
+    if (d->finished)
         return false;
-    if (m_stopFlag && m_stopFlag->load()) {
+    if (d->stopFlag && d->stopFlag->load()) {
         logInfo("interrupted: finishing the outputs");
         return false;
     }
-    if (m_context->isWindow()) {
-        m_context->pollEvents();
-        if (m_context->shouldClose())
+    if (d->context->isWindow()) {
+        d->context->pollEvents();
+        if (d->context->shouldClose())
             return false;
     }
-    if (m_quit)
+    if (d->quit)
         return false;
-    if (m_options.frames > 0 && m_framesRendered >= m_options.frames)
+    if (d->options.frames > 0 && d->framesRendered >= d->options.frames)
         return false;
 
-    if (m_minInterval > 0 && m_lastStep > 0) {
-        const double wait = m_lastStep + m_minInterval - nowSeconds();
+    if (d->minInterval > 0 && d->lastStep > 0) {
+        const double wait = d->lastStep + d->minInterval - nowSeconds();
         if (wait > 0)
             std::this_thread::sleep_for(std::chrono::duration<double>(wait));
     }
     const double now = nowSeconds();
-    const double elapsed = m_lastStep > 0 ? now - m_lastStep : 0.0;
+    const double elapsed = d->lastStep > 0 ? now - d->lastStep : 0.0;
     if (elapsed > 0)
-        m_fps = m_fps > 0 ? 0.9 * m_fps + 0.1 / elapsed : 1.0 / elapsed;
-    m_lastStep = now;
+        d->fps = d->fps > 0 ? 0.9 * d->fps + 0.1 / elapsed : 1.0 / elapsed;
+    d->lastStep = now;
 
     bool fresh = false;
-    if (m_pendingFrame) {
+    if (d->pendingFrame) {
         fresh = true;
-        m_pendingFrame = false;
-    } else if (m_seek != 0 || (!m_paused && !m_inputEnded)) {
-        if (m_seek != 0 && m_options.pipeline) {
+        d->pendingFrame = false;
+    } else if (d->seek != 0 || (!d->paused && !d->inputEnded)) {
+        if (d->seek != 0 && d->options.pipeline) {
             logWarning("app.pipeline: the frames ahead are already read; cannot go to another "
                        "frame (set app.pipeline = false to browse)");
-            m_seek = 0;
-        } else if (m_seek != 0) {
-            if (m_seek > 0)
-                m_source->next();
+            d->seek = 0;
+        } else if (d->seek != 0) {
+            if (d->seek > 0)
+                d->source->next();
             else
-                m_source->previous();
-            m_seek = 0;
-            m_inputEnded = false;
+                d->source->previous();
+            d->seek = 0;
+            d->inputEnded = false;
         }
-        if (m_options.pipeline) {
+        if (d->options.pipeline) {
             if (!nextPipelined())
                 return false;
         } else if (readFrame()) {
             fresh = true;
-        } else if (!m_context->isWindow()) {
+        } else if (!d->context->isWindow()) {
             return false;
         } else {
             handleEnd();
         }
     }
     if (fresh) {
-        ScopedTimer t(m_stats, m_tracking);
-        m_markers = &m_tracker->findMarkers(m_frame);
+        ScopedTimer t(d->stats, d->tracking);
+        d->markers = &d->tracker->findMarkers(d->frame);
     }
-    m_imageValid = false;
-    m_outputValid = false;
+    d->imageValid = false;
+    d->outputValid = false;
 
-    m_target->bind();
-    gl::clear(m_render.clearColor, true);
+    d->target->bind();
+    gl::clear(d->render.clearColor, true);
     gl::setViewport(imageViewport());
-    m_insideRender = 0;
+    d->insideRender = 0;
     const double r0 = nowSeconds();
     render(elapsed);
-    if (m_options.finishStages)
+    if (d->options.finishStages)
         gl::finish();
-    m_stats.add(m_renderStage, std::max(0.0, (nowSeconds() - r0) * 1e3 - m_insideRender));
-    if (!m_render.shaderDirectory.empty() && now - m_reloadTime > 0.5) {
-        m_background->reloadShaders();
-        m_reloadTime = now;
+    d->stats.add(d->renderStage, std::max(0.0, (nowSeconds() - r0) * 1e3 - d->insideRender));
+    if (!d->render.shaderDirectory.empty() && now - d->reloadTime > 0.5) {
+        d->background->reloadShaders();
+        d->reloadTime = now;
     }
 
-    if (!m_sinks.empty() || m_screenshot) {
-        if (m_sinks.empty()) { // a screenshot only: the stages appear now
-            m_readback = m_stats.stage("readback");
-            m_outputStage = m_stats.stage("output");
+    if (!d->sinks.empty() || d->screenshot) {
+        if (d->sinks.empty()) { // a screenshot only: the stages appear now
+            d->readback = d->stats.stage("readback");
+            d->outputStage = d->stats.stage("output");
         }
         {
-            ScopedTimer t(m_stats, m_readback);
-            m_target->read(m_output);
-            m_outputValid = true;
+            ScopedTimer t(d->stats, d->readback);
+            d->target->read(d->output);
+            d->outputValid = true;
         }
         {
-            ScopedTimer t(m_stats, m_outputStage);
-            for (auto& s : m_sinks)
-                s->write(m_output);
+            ScopedTimer t(d->stats, d->outputStage);
+            for (auto& s : d->sinks)
+                s->write(d->output);
         }
-        if (m_screenshot)
-            saveScreenshot(m_output);
+        if (d->screenshot)
+            saveScreenshot(d->output);
     }
     present();
-    ++m_framesRendered;
-    if (m_context->isWindow() && now - m_titleTime > 1.0) {
+    ++d->framesRendered;
+    if (d->context->isWindow() && now - d->titleTime > 1.0) {
         char title[64];
-        std::snprintf(title, sizeof title, " - %.1f fps", m_fps);
-        m_context->setTitle(m_options.context.window.title + title + (m_paused ? " (paused)" : ""));
-        m_titleTime = now;
+        std::snprintf(title, sizeof title, " - %.1f fps", d->fps);
+        d->context->setTitle(d->options.context.window.title + title + (d->paused ? " (paused)" : ""));
+        d->titleTime = now;
     }
     return true;
 }
@@ -309,140 +327,140 @@ bool App::step() {
 bool App::nextPipelined() {
     // The first frame was read and tracked here in setup()/step(); starting
     // the worker afterwards hands it the tracker with that state.
-    if (!m_pipeline)
-        m_pipeline = std::make_unique<FramePipeline>(*m_source, *m_tracker, 2);
+    if (!d->pipeline)
+        d->pipeline = std::make_unique<FramePipeline>(*d->source, *d->tracker, 2);
     const double t0 = nowSeconds();
-    const FramePipeline::Item& it = m_pipeline->next();
-    m_stats.add(m_wait, (nowSeconds() - t0) * 1e3);
+    const FramePipeline::Item& it = d->pipeline->next();
+    d->stats.add(d->wait, (nowSeconds() - t0) * 1e3);
     if (it.end) {
         if (!it.error.empty())
             throw Error(it.error);
-        if (!m_context->isWindow())
+        if (!d->context->isWindow())
             return false;
         handleEnd();
         return true;
     }
-    m_item = &it;
-    m_shown = &it.frame;
-    m_markers = &it.result.markers;
-    m_stats.add(m_input, it.inputMs);
-    m_stats.add(m_tracking, it.trackMs);
+    d->item = &it;
+    d->shown = &it.frame;
+    d->markers = &it.result.markers;
+    d->stats.add(d->input, it.inputMs);
+    d->stats.add(d->tracking, it.trackMs);
     return true;
 }
 
 const BoardPose& App::boardPose() const {
-    return m_item ? m_item->result.board : m_tracker->lastBoardPose();
+    return d->item ? d->item->result.board : d->tracker->lastBoardPose();
 }
 
 glm::mat4 App::projection() const {
-    return m_item ? m_item->projection : m_tracker->projectionMatrix();
+    return d->item ? d->item->projection : d->tracker->projectionMatrix();
 }
 
 void App::handleEnd() {
-    if (!m_inputEnded)
-        logInfo("input: " + m_source->info().name +
+    if (!d->inputEnded)
+        logInfo("input: " + d->source->info().name +
                 " ended; showing the last frame (Esc quits, Left goes back)");
-    m_inputEnded = true;
+    d->inputEnded = true;
 }
 
 void App::present() {
-    if (!m_context->isWindow())
+    if (!d->context->isWindow())
         return;
-    ScopedTimer t(m_stats, m_present);
+    ScopedTimer t(d->stats, d->present);
     Framebuffer::bindDefault();
-    const cv::Size fb = m_context->framebufferSize();
+    const cv::Size fb = d->context->framebufferSize();
     if (fb.area() > 0) {
         gl::setViewport({0, 0, fb.width, fb.height});
         gl::clear({0, 0, 0, 1}, false);
-        const cv::Size s = m_target->size();
-        m_target->blitTo(nullptr, {0, 0, s.width, s.height},
+        const cv::Size s = d->target->size();
+        d->target->blitTo(nullptr, {0, 0, s.width, s.height},
                          Background::fitRect(s, fb, FitMode::Fit), true);
     }
-    m_context->swapBuffers();
+    d->context->swapBuffers();
 }
 
 cv::Mat& App::image() {
-    if (!m_imageValid) {
+    if (!d->imageValid) {
         const double t0 = nowSeconds();
         const Frame& f = frame();
         if (f.format == PixelFormat::BGR) {
-            f.pixels.copyTo(m_image);
+            f.pixels.copyTo(d->image);
         } else {
             Frame bgr;
-            bgr.pixels = m_image;
+            bgr.pixels = d->image;
             convertFrame(f, PixelFormat::BGR, bgr);
-            m_image = bgr.pixels;
+            d->image = bgr.pixels;
         }
         const double ms = (nowSeconds() - t0) * 1e3;
-        m_stats.add(m_conversion, ms);
-        m_insideRender += ms;
-        m_imageValid = true;
+        d->stats.add(d->conversion, ms);
+        d->insideRender += ms;
+        d->imageValid = true;
     }
-    return m_image;
+    return d->image;
 }
 
 Overlay App::overlay() {
-    return Overlay(image(), &m_tracker->camera());
+    return Overlay(image(), &d->tracker->camera());
 }
 
 void App::drawBackground() {
     // Work queued before (the clear) belongs to the render stage, not the upload.
-    if (m_options.finishStages)
+    if (d->options.finishStages)
         gl::finish();
-    if (m_imageValid)
-        m_background->upload(m_image, PixelFormat::BGR);
+    if (d->imageValid)
+        d->background->upload(d->image, PixelFormat::BGR);
     else
-        m_background->upload(frame());
-    const auto& t = m_background->lastTiming();
+        d->background->upload(frame());
+    const auto& t = d->background->lastTiming();
     double upload = t.upload;
-    if (m_options.finishStages) {
+    if (d->options.finishStages) {
         const double f0 = nowSeconds();
         gl::finish();
         upload += (nowSeconds() - f0) * 1e3;
     }
     if (t.conversion > 0)
-        m_stats.add(m_conversion, t.conversion);
-    m_stats.add(m_upload, upload);
-    m_insideRender += t.conversion + upload;
-    m_lastUploadMs = t.conversion + upload;
-    m_background->draw(m_target->size(), m_target->samples());
+        d->stats.add(d->conversion, t.conversion);
+    d->stats.add(d->upload, upload);
+    d->insideRender += t.conversion + upload;
+    d->lastUploadMs = t.conversion + upload;
+    d->background->draw(d->target->size(), d->target->samples());
 }
 
 Viewport App::imageViewport() const {
-    if (!m_target)
+    if (!d->target)
         return {};
-    return Background::fitRect(frame().size, m_target->size(), m_render.background.fit);
+    return Background::fitRect(frame().size, d->target->size(), d->render.background.fit);
 }
 
 Shader App::loadShader(const std::string& vertex, const std::string& fragment,
                        std::vector<std::string> defines) const {
     return Shader::load(vertex, fragment,
-                        {.directory = m_render.shaderDirectory, .defines = std::move(defines)});
+                        {.directory = d->render.shaderDirectory, .defines = std::move(defines)});
 }
 
 void App::requestScreenshot(std::filesystem::path file) {
-    m_screenshot = std::move(file);
+    d->screenshot = std::move(file);
 }
 
 void App::saveScreenshot(const cv::Mat& image) {
-    std::filesystem::path file = *m_screenshot;
-    m_screenshot.reset();
+    std::filesystem::path file = *d->screenshot;
+    d->screenshot.reset();
     if (file.empty()) {
         char name[64];
         std::snprintf(name, sizeof name, "thirdeye-%06lld-%d.png",
-                      static_cast<long long>(frame().index), ++m_screenshotCount);
-        file = m_options.output.screenshots / name;
+                      static_cast<long long>(frame().index), ++d->screenshotCount);
+        file = d->options.output.screenshots / name;
     }
     writeImageFile(file, image, "output.screenshots");
     logInfo("screenshot: " + file.string());
 }
 
 const cv::Mat& App::lastOutput() {
-    if (!m_outputValid && m_target) {
-        m_target->read(m_output);
-        m_outputValid = true;
+    if (!d->outputValid && d->target) {
+        d->target->read(d->output);
+        d->outputValid = true;
     }
-    return m_output;
+    return d->output;
 }
 
 void App::onKey(Key key, KeyAction action, int /*mods*/) {
@@ -452,26 +470,26 @@ void App::onKey(Key key, KeyAction action, int /*mods*/) {
     if (press && (key == Key::Escape || key == keyFromChar('q'))) {
         requestQuit();
     } else if (press && key == Key::Space) {
-        m_paused = !m_paused;
+        d->paused = !d->paused;
     } else if (key == Key::Right || key == keyFromChar('n') || key == Key::Left ||
                key == keyFromChar('p')) {
-        if (!m_source->info().seekable) {
-            logWarning("input: " + m_source->info().name + " cannot go to another frame");
+        if (!d->source->info().seekable) {
+            logWarning("input: " + d->source->info().name + " cannot go to another frame");
             return;
         }
-        m_seek = (key == Key::Right || key == keyFromChar('n')) ? +1 : -1;
+        d->seek = (key == Key::Right || key == keyFromChar('n')) ? +1 : -1;
     } else if (press && key == keyFromChar('s')) {
         requestScreenshot();
     }
 }
 
 void App::finish() {
-    if (!m_setUp || m_finished)
+    if (!d->setUp || d->finished)
         return;
-    m_finished = true;
+    d->finished = true;
     shutdown();
     std::string firstError;
-    for (auto& s : m_sinks) {
+    for (auto& s : d->sinks) {
         try {
             s->close();
             logInfo("wrote " + s->describe());
@@ -480,17 +498,17 @@ void App::finish() {
                 firstError = e.what();
         }
     }
-    if (!m_options.output.still.empty() && m_framesRendered > 0) {
-        writeImageFile(m_options.output.still, lastOutput(), "output.still");
-        logInfo("wrote still " + m_options.output.still.string());
+    if (!d->options.output.still.empty() && d->framesRendered > 0) {
+        writeImageFile(d->options.output.still, lastOutput(), "output.still");
+        logInfo("wrote still " + d->options.output.still.string());
     }
-    if (m_options.printStats) {
-        const double seconds = nowSeconds() - m_startTime;
-        std::cout << "frames: " << m_framesRendered << " in " << seconds << " s ("
-                  << (seconds > 0 ? static_cast<double>(m_framesRendered) / seconds : 0.0)
-                  << " fps), " << m_target->size().width << "x" << m_target->size().height << ", "
-                  << m_context->info().renderer << "\n"
-                  << m_stats.report();
+    if (d->options.printStats) {
+        const double seconds = nowSeconds() - d->startTime;
+        std::cout << "frames: " << d->framesRendered << " in " << seconds << " s ("
+                  << (seconds > 0 ? static_cast<double>(d->framesRendered) / seconds : 0.0)
+                  << " fps), " << d->target->size().width << "x" << d->target->size().height << ", "
+                  << d->context->info().renderer << "\n"
+                  << d->stats.report();
     }
     if (!firstError.empty())
         throw Error(firstError);

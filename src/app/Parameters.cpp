@@ -1,12 +1,13 @@
 #include <thirdeye/app/AppOptions.hpp>
 #include <thirdeye/app/Parameters.hpp>
-#include <thirdeye/effects/EffectsOptions.hpp>
 #include <thirdeye/input/InputOptions.hpp>
 #include <thirdeye/render/RenderOptions.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
 
-// One line per component: each module declares its own group.
-// (Add the include and the call when a module gains parameters.)
+// One line per component the App itself runs: each declares its own group.
+// Feature modules (effects) are not here: the demos that use them declare
+// their keys (App::declareParameters), so the app layer does not depend on
+// them.
 
 namespace te {
 
@@ -17,7 +18,6 @@ Schema frameworkSchema() {
     declareInputParameters(s);
     declareRenderParameters(s);
     declareTrackerParameters(s);
-    declareEffectsParameters(s);
     return s;
 }
 

@@ -7,7 +7,7 @@
 #include "shadow/EffectsDemo.hpp"
 
 #include <thirdeye/render/GlState.hpp>
-#include <thirdeye/render/effects/RefractionRenderer.hpp>
+#include <thirdeye/effects/gl/RefractionRenderer.hpp>
 
 namespace te::demos {
 

@@ -22,14 +22,14 @@
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/effects/EffectsOptions.hpp>
 #include <thirdeye/effects/LightEstimator.hpp>
-#include <thirdeye/effects/ParameterPanel.hpp>
+#include <thirdeye/ui/ParameterPanel.hpp>
 #include <thirdeye/markers/Board.hpp>
 #include <thirdeye/render/GlState.hpp>
 #include <thirdeye/render/Model.hpp>
-#include <thirdeye/render/effects/LitPass.hpp>
-#include <thirdeye/render/effects/ShadowCatcher.hpp>
-#include <thirdeye/render/effects/ShadowMap.hpp>
-#include <thirdeye/render/effects/TuningPanel.hpp>
+#include <thirdeye/effects/gl/LitPass.hpp>
+#include <thirdeye/effects/gl/ShadowCatcher.hpp>
+#include <thirdeye/effects/gl/ShadowMap.hpp>
+#include <thirdeye/ui/gl/TuningPanel.hpp>
 #include <thirdeye/tracking/CameraModel.hpp>
 #include <thirdeye/tracking/MarkerInfo.hpp>
 #include <vector>
@@ -37,6 +37,7 @@
 namespace te::demos::fx {
 
 inline void declareSceneParameters(Schema& s, const std::string& shape, double size) {
+    declareEffectsParameters(s); // shadow.*, refraction.*, light.*: not in the framework schema
     s.group("scene", "The virtual object of the effects demos and where it stands");
     s.add("scene.file", "", "OBJ or glTF file (empty: the procedural scene.shape)");
     s.add("scene.shape", shape, "Procedural shape when scene.file is empty")

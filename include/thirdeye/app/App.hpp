@@ -39,10 +39,9 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <thirdeye/app/AppArguments.hpp>
 #include <thirdeye/app/AppOptions.hpp>
-#include <thirdeye/app/FramePipeline.hpp>
 #include <thirdeye/app/Overlay.hpp>
-#include <thirdeye/app/Sink.hpp>
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/config/Schema.hpp>
 #include <thirdeye/core/Stats.hpp>
@@ -59,19 +58,6 @@
 
 namespace te {
 
-/// What the command line gives an app (thirdeye run, or a demo's own main).
-struct AppArguments {
-    std::vector<std::filesystem::path> configFiles;
-    std::vector<std::string> overrides;          // "--set k=v", applied after the files
-    std::optional<std::int64_t> frames;          // --frames N   -> app.frames
-    bool headless = false;                       // --headless   -> screen.mode = headless
-    std::optional<std::filesystem::path> output; // --output: .mp4/.avi/.mkv video, .png still,
-                                                 // a pattern with %d: PNG sequence
-    /// Every override in order: --set ones, then those of the flags above.
-    /// Throws te::Error for an --output of unknown kind.
-    std::vector<std::string> allOverrides() const;
-};
-
 class App {
 public:
     App();
@@ -84,7 +70,7 @@ public:
     void addConfigFile(const std::filesystem::path& file);
     void addOverride(const std::string& assignment);
     /// Polled every step: when it becomes true the run ends cleanly (Ctrl-C).
-    void setStopFlag(const std::atomic<bool>* flag) { m_stopFlag = flag; }
+    void setStopFlag(const std::atomic<bool>* flag);
 
     /// setup(), step() until false, finish(); returns 0. Throws te::Error.
     int run();
@@ -97,21 +83,21 @@ public:
     /// prints the timings.
     void finish();
 
-    double fps() const { return m_fps; }
+    double fps() const;
     /// Render at most `fps` frames per second (0: no limit), e.g. the video's
     /// rate as in thesis Program 8.
-    void setFpsLimit(double fps) { m_minInterval = fps > 0 ? 1.0 / fps : 0.0; }
-    void requestQuit() { m_quit = true; }
-    void setPaused(bool paused) { m_paused = paused; }
-    bool paused() const { return m_paused; }
+    void setFpsLimit(double fps);
+    void requestQuit();
+    void setPaused(bool paused);
+    bool paused() const;
     /// Saves the next rendered frame to output.screenshots (or `file`).
     void requestScreenshot(std::filesystem::path file = {});
-    std::int64_t framesRendered() const { return m_framesRendered; }
+    std::int64_t framesRendered() const;
 
-    const ParameterList& config() const { return m_config; }
-    const Schema& schema() const { return m_schema; }
-    const AppOptions& options() const { return m_options; }
-    Stats& stats() { return m_stats; }
+    const ParameterList& config() const;
+    const Schema& schema() const;
+    const AppOptions& options() const;
+    Stats& stats();
     /// The last rendered frame as BGR (read back from the render target).
     const cv::Mat& lastOutput();
 
@@ -133,7 +119,7 @@ protected:
 
     // ---- what render() works with -----------------------------------------------------------
     /// The current frame, as the source delivered it.
-    const Frame& frame() const { return *m_shown; }
+    const Frame& frame() const;
     /// The current frame as BGR, to draw on (converted and copied on first
     /// use in a step; drawBackground() then shows it instead of frame()).
     cv::Mat& image();
@@ -148,15 +134,15 @@ protected:
     /// thread: use markers(), boardPose() and projection(), not the tracker's own state
     /// (camera() is safe while the frame size stays the same: the tracker
     /// rescales it only when the size changes).
-    Tracker& tracker() { return *m_tracker; }
-    const CameraModel& camera() const { return m_tracker->camera(); }
+    Tracker& tracker();
+    const CameraModel& camera() const;
     /// The camera's OpenGL projection (tracker.near/far); pair with a
     /// marker's modelMatrix, inside imageViewport().
     glm::mat4 projection() const;
-    FrameSource& input() { return *m_source; }
-    Background& background() { return *m_background; }
-    GlContext& context() { return *m_context; }
-    const RenderOptions& renderOptions() const { return m_render; }
+    FrameSource& input();
+    Background& background();
+    GlContext& context();
+    const RenderOptions& renderOptions() const;
     /// Loads a shader honouring render.shaderdir (reloaded when it changes
     /// if you call reloadIfChanged(); the app does so for its own shaders).
     Shader loadShader(const std::string& vertex, const std::string& fragment,
@@ -168,9 +154,9 @@ protected:
     /// Milliseconds the last drawBackground() spent converting and uploading
     /// (what it added to the conversion and upload stages; the rest of its
     /// time is the draw).
-    double lastUploadMs() const { return m_lastUploadMs; }
+    double lastUploadMs() const;
     /// Size of the render target (render.width/height, or the frame's size).
-    cv::Size targetSize() const { return m_target ? m_target->size() : cv::Size(); }
+    cv::Size targetSize() const;
     /// Where the image lies in the target: draw 3D content in this viewport.
     Viewport imageViewport() const;
 
@@ -183,45 +169,11 @@ private:
     bool nextPipelined();
     void saveScreenshot(const cv::Mat& image);
 
-    AppArguments m_args;
-    const std::atomic<bool>* m_stopFlag = nullptr;
-    Schema m_schema;
-    ParameterList m_config;
-    AppOptions m_options;
-    RenderOptions m_render;
-
-    std::unique_ptr<GlContext> m_context;
-    std::unique_ptr<FrameSource> m_source;
-    std::unique_ptr<Tracker> m_tracker;
-    std::unique_ptr<Framebuffer> m_target;
-    std::unique_ptr<Background> m_background;
-    std::vector<std::unique_ptr<Sink>> m_sinks;
-    // After the source and the tracker: destroyed (worker joined) before them.
-    std::unique_ptr<FramePipeline> m_pipeline;
-    const FramePipeline::Item* m_item = nullptr; // the pipelined frame shown, if any
-
-    Frame m_frame;
-    const Frame* m_shown = &m_frame; // m_frame, or the pipeline item's frame
-    const std::vector<MarkerInfo>* m_markers = nullptr;
-    cv::Mat m_image; // BGR copy for drawing, valid while m_imageValid
-    bool m_imageValid = false;
-    cv::Mat m_output; // read-back of the render target
-    bool m_outputValid = false;
-
-    Stats m_stats;
-    Stats::StageId m_input{}, m_conversion{}, m_tracking{}, m_upload{}, m_renderStage{},
-        m_readback{}, m_outputStage{}, m_present{}, m_wait{};
-    double m_insideRender = 0; // conversion + upload ms spent inside render()
-    double m_lastUploadMs = 0; // of the last drawBackground()
-
-    bool m_setUp = false, m_finished = false, m_pendingFrame = false, m_inputEnded = false;
-    bool m_quit = false, m_paused = false;
-    int m_seek = 0; // +1 next, -1 previous, requested by keys
-    std::optional<std::filesystem::path> m_screenshot;
-    int m_screenshotCount = 0;
-    std::int64_t m_framesRendered = 0;
-    double m_lastStep = 0, m_fps = 0, m_minInterval = 0, m_titleTime = 0, m_startTime = 0,
-           m_reloadTime = 0;
+    // Everything the app owns (configuration, components, frame state,
+    // stage ids, loop state) lives in App::State (src/app/AppState.hpp), so
+    // this header shows what a demo uses and nothing else.
+    struct State;
+    std::unique_ptr<State> d;
 };
 
 /// The usual main(): parses `[config.plf...] [--set k=v]... [--frames N]

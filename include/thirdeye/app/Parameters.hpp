@@ -1,14 +1,16 @@
-// The configuration schema of the whole framework: every component's
-// parameters in one Schema. Applications start from it (adding their own),
-// `thirdeye config --defaults` prints it and docs/configuration.md is
-// generated from it.
+// The configuration schema of the framework: the parameters of every
+// component te::App runs (screen, app, output, input, render, tracker) in
+// one Schema. Applications start from it and add their own and those of the
+// feature modules they use in App::declareParameters() (an effects demo calls
+// te::declareEffectsParameters). `thirdeye config` documents it together with
+// the effects' keys (te::demos::documentedSchema()).
 #pragma once
 
 #include <thirdeye/config/Schema.hpp>
 
 namespace te {
 
-/// Every framework component's parameters.
+/// The parameters of every component te::App runs.
 Schema frameworkSchema();
 
 } // namespace te

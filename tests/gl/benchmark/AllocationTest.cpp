@@ -12,7 +12,7 @@
 #include <functional>
 #include <gtest/gtest.h>
 #include <new>
-#include <thirdeye/benchmark/BenchApp.hpp>
+#include <bench/BenchApp.hpp>
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/config/Schema.hpp>
 #include <thirdeye/core/Stats.hpp>

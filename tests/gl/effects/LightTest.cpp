@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <thirdeye/effects/LightEstimator.hpp>
 #include <thirdeye/render/Model.hpp>
-#include <thirdeye/render/effects/LitPass.hpp>
+#include <thirdeye/effects/gl/LitPass.hpp>
 
 using namespace te;
 using namespace te::test;

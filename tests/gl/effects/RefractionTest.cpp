@@ -6,7 +6,7 @@
 #include <iostream>
 #include <opencv2/imgproc.hpp>
 #include <thirdeye/render/Model.hpp>
-#include <thirdeye/render/effects/RefractionRenderer.hpp>
+#include <thirdeye/effects/gl/RefractionRenderer.hpp>
 
 using namespace te;
 using namespace te::test;

@@ -5,9 +5,9 @@
 #include <glm/geometric.hpp>
 #include <opencv2/imgproc.hpp>
 #include <thirdeye/render/Model.hpp>
-#include <thirdeye/render/effects/LitPass.hpp>
-#include <thirdeye/render/effects/ShadowCatcher.hpp>
-#include <thirdeye/render/effects/ShadowMap.hpp>
+#include <thirdeye/effects/gl/LitPass.hpp>
+#include <thirdeye/effects/gl/ShadowCatcher.hpp>
+#include <thirdeye/effects/gl/ShadowMap.hpp>
 
 using namespace te;
 using namespace te::test;

@@ -6,7 +6,7 @@
 #include <thirdeye/effects/EffectsOptions.hpp>
 #include <thirdeye/render/Framebuffer.hpp>
 #include <thirdeye/render/GlState.hpp>
-#include <thirdeye/render/effects/TuningPanel.hpp>
+#include <thirdeye/ui/gl/TuningPanel.hpp>
 #include <unistd.h>
 
 using namespace te;

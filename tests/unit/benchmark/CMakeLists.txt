@@ -1,3 +1,3 @@
 te_add_test(te_benchmark_unit_tests
   SOURCES ReportTest.cpp
-  LIBS thirdeye::benchmark nlohmann_json::nlohmann_json)
+  LIBS te_bench_harness nlohmann_json::nlohmann_json)

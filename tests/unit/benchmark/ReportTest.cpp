@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
-#include <thirdeye/benchmark/Report.hpp>
+#include <bench/Report.hpp>
 #include <thirdeye/core/Error.hpp>
 
 using namespace te::bench;

@@ -6,7 +6,7 @@ te_add_test(te_config_tests
 
 # `thirdeye config` end to end: runs the built CLI.
 if(TARGET thirdeye)
-  te_add_test(te_config_cli_tests SOURCES ConfigCommandTest.cpp LIBS thirdeye::app LABELS unit)
+  te_add_test(te_config_cli_tests SOURCES ConfigCommandTest.cpp LIBS te_demos LABELS unit)
   add_dependencies(te_config_cli_tests thirdeye)
   target_compile_definitions(te_config_cli_tests PRIVATE THIRDEYE_CLI="$<TARGET_FILE:thirdeye>")
 endif()

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#include <thirdeye/app/Parameters.hpp>
+#include <Demos.hpp>
 
 namespace {
 
@@ -42,13 +42,13 @@ std::string writeFile(const std::string& name, const std::string& text) {
 TEST(ConfigCommand, DefaultsPrintsTheSchemaDefaults) {
     const Result r = run("config --defaults");
     EXPECT_EQ(r.code, 0);
-    EXPECT_EQ(r.out, te::frameworkSchema().defaultsText());
+    EXPECT_EQ(r.out, te::demos::documentedSchema().defaultsText());
 }
 
 TEST(ConfigCommand, MarkdownPrintsTheReference) {
     const Result r = run("config --markdown");
     EXPECT_EQ(r.code, 0);
-    EXPECT_EQ(r.out, te::frameworkSchema().markdown());
+    EXPECT_EQ(r.out, te::demos::documentedSchema().markdown());
 }
 
 TEST(ConfigCommand, CheckPrintsMergedConfiguration) {

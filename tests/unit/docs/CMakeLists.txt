@@ -1,1 +1,1 @@
-te_add_test(te_docs_tests SOURCES ConfigurationDocTest.cpp LIBS thirdeye::app LABELS unit)
+te_add_test(te_docs_tests SOURCES ConfigurationDocTest.cpp LIBS te_demos LABELS unit)

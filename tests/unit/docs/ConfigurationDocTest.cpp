@@ -3,7 +3,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sstream>
-#include <thirdeye/app/Parameters.hpp>
+#include <Demos.hpp>
 #include <thirdeye/config/ParameterList.hpp>
 
 namespace {
@@ -31,7 +31,7 @@ TEST(ConfigurationDoc, IsUpToDate) {
     ASSERT_TRUE(in) << path << " is missing: run `make docs` and commit it";
     std::stringstream committed;
     committed << in.rdbuf();
-    const std::string generated = te::frameworkSchema().markdown();
+    const std::string generated = te::demos::documentedSchema().markdown();
     EXPECT_TRUE(committed.str() == generated)
         << "docs/configuration.md is out of date with the declared parameters: run `make docs` "
            "and commit the result.\n"
@@ -39,7 +39,7 @@ TEST(ConfigurationDoc, IsUpToDate) {
 }
 
 TEST(FrameworkSchema, DefaultsTextIsValidPlfOfTheDefaults) {
-    const te::Schema schema = te::frameworkSchema();
+    const te::Schema schema = te::demos::documentedSchema();
     const auto fromText = te::ParameterList::fromString(schema.defaultsText(), "defaults");
     schema.validate(fromText);
     te::ParameterList filled;

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/effects/EffectsOptions.hpp>
-#include <thirdeye/effects/ParameterPanel.hpp>
+#include <thirdeye/ui/ParameterPanel.hpp>
 #include <unistd.h>
 
 using namespace te;
