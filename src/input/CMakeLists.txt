@@ -9,6 +9,10 @@ te_add_module(input
     FrameMailbox.cpp
     ParallelConverter.cpp
     Calibration.cpp
+    SceneCamera.cpp
+    Trajectory.cpp
+    MarkerRasteriser.cpp
+    Degradations.cpp
     SyntheticScene.cpp
     FrameSource.cpp
     ImageListSource.cpp
@@ -22,7 +26,9 @@ te_add_module(input
   PRIVATE_LIBS thirdeye::config thirdeye::markers opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d
     opencv_aruco Threads::Threads)
 
-# The per-pixel loops (conversion kernels, scene maps) are written for the
-# auto-vectoriser; -O3 lets it work even in RelWithDebInfo builds.
-set_source_files_properties(ConvertFast.cpp ConvertAvx2.cpp ConvertAvx512.cpp SyntheticScene.cpp
+# The per-pixel loops (conversion kernels; the synthetic scene's rays, table,
+# marker maps and degradations) are written for the auto-vectoriser; -O3 lets
+# it work even in RelWithDebInfo builds.
+set_source_files_properties(ConvertFast.cpp ConvertAvx2.cpp ConvertAvx512.cpp SceneCamera.cpp
+  SyntheticScene.cpp MarkerRasteriser.cpp Degradations.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
