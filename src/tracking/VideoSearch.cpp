@@ -1,0 +1,72 @@
+// MarkerTracker's search for markers: the whole frame, or on the video fast
+// path (tracker.video) only regions around the markers of the previous
+// frame, merged so no marker is found twice, with a full search at once
+// when one of them is not found again.
+#include "MarkerTracker.hpp"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+
+namespace te {
+
+bool MarkerTracker::detect(const cv::Mat& gray, bool full) {
+    m_detections.clear();
+    if (full) {
+        m_detector->detect(gray, 0.0, {0, 0}, m_detections);
+        return true;
+    }
+    const cv::Rect image(0, 0, gray.cols, gray.rows);
+    m_rois.clear();
+    for (const Track& t : m_tracks) {
+        if (t.lastSeen != m_frameCount - 1)
+            continue;
+        float minEdge = 1e9f, maxEdge = 0;
+        for (int k = 0; k < 4; ++k) {
+            const float e = static_cast<float>(cv::norm(t.corners[k] - t.corners[(k + 1) % 4]));
+            minEdge = std::min(minEdge, e);
+            maxEdge = std::max(maxEdge, e);
+        }
+        cv::Rect2f box =
+            cv::boundingRect(std::vector<cv::Point2f>(t.corners.begin(), t.corners.end()));
+        const float m = static_cast<float>(m_options.video.roiMargin) * maxEdge + 4.0f;
+        cv::Rect r(cvFloor(box.x - m), cvFloor(box.y - m), cvCeil(box.width + 2 * m),
+                   cvCeil(box.height + 2 * m));
+        r &= image;
+        if (r.area() <= 0)
+            continue;
+        m_rois.push_back({r, m_options.video.minSizeFraction * minEdge});
+    }
+    // Merge overlapping regions so that no marker is found twice.
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (std::size_t i = 0; i < m_rois.size() && !merged; ++i)
+            for (std::size_t j = i + 1; j < m_rois.size() && !merged; ++j)
+                if ((m_rois[i].rect & m_rois[j].rect).area() > 0) {
+                    m_rois[i].rect |= m_rois[j].rect;
+                    m_rois[i].minSide = std::min(m_rois[i].minSide, m_rois[j].minSide);
+                    m_rois.erase(m_rois.begin() + static_cast<std::ptrdiff_t>(j));
+                    merged = true;
+                }
+    }
+    for (const Roi& r : m_rois)
+        m_detector->detect(gray(r.rect), r.minSide, cv::Point2f(r.rect.tl()), m_detections);
+    // A marker of the previous frame not found near where it was (it moved
+    // fast, grew, or was covered): search the whole frame now rather than
+    // lose it for a frame.
+    for (const Track& t : m_tracks) {
+        if (t.lastSeen != m_frameCount - 1)
+            continue;
+        bool found = false;
+        for (const Detection& d : m_detections)
+            found = found || d.id == t.id;
+        if (!found) {
+            m_detections.clear();
+            m_detector->detect(gray, 0.0, {0, 0}, m_detections);
+            m_sinceFull = 0;
+            return true;
+        }
+    }
+    return false;
+}
+
+} // namespace te
