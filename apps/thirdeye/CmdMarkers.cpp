@@ -9,11 +9,11 @@
 #include <iostream>
 #include <memory>
 #include <string>
-#include <thirdeye/calib/MarkerFamily.hpp>
 #include <thirdeye/calib/SheetLayout.hpp>
 #include <thirdeye/calib/SheetWriter.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
+#include <thirdeye/markers/MarkerFamily.hpp>
 
 namespace te::cli {
 namespace {

@@ -9,6 +9,8 @@
 #include <iostream>
 #include <memory>
 #include <thirdeye/app/App.hpp>
+#include <thirdeye/app/AppOptions.hpp>
+#include <thirdeye/config/Binder.hpp>
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/core/Error.hpp>
 
@@ -74,7 +76,8 @@ Command addRunCommand(CLI::App& app) {
                     raw.load(f);
                 for (const auto& o : args.overrides)
                     raw.applyOverride(o);
-                const std::string name = raw.get<std::string>("demo", "model");
+                std::string name = AppOptions{}.demo; // the default, unless given
+                Binder::reading(raw).field("demo", &name, "");
                 const demos::DemoInfo demo = demos::find(name);
                 std::unique_ptr<App> instance = demo.create();
                 return runApp(*instance, args, "thirdeye run");

@@ -5,8 +5,7 @@
 
 #include <cstdio>
 #include <string>
-#include <thirdeye/config/ParameterList.hpp>
-#include <thirdeye/config/Schema.hpp>
+#include <thirdeye/config/Binder.hpp>
 #include <thirdeye/core/Stats.hpp>
 #include <thirdeye/input/SyntheticScene.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
@@ -23,15 +22,9 @@ struct Setting {
 };
 
 inline TrackerOptions optionsFor(const Setting& s, double markerSize) {
-    Schema schema;
-    declareTrackerParameters(schema);
-    ParameterList pl;
-    for (const auto& o : s.overrides)
-        pl.applyOverride(o);
-    pl.applyOverride("tracker.patternwidth=" + std::to_string(markerSize));
-    schema.validate(pl);
-    schema.applyDefaults(pl);
-    return trackerOptions(pl);
+    std::vector<std::string> overrides = s.overrides;
+    overrides.push_back("tracker.patternwidth=" + std::to_string(markerSize));
+    return optionsFrom<TrackerOptions>(overrides);
 }
 
 /// One marker per frame from a random view: 60-400 px wide, 10-60 degrees

@@ -12,7 +12,6 @@ namespace te {
 
 Schema frameworkSchema() {
     Schema s;
-    s.add("windowtitle", "ThirdEye", "Title of the window (thesis Program 3)");
     declareAppParameters(s);
     declareInputParameters(s);
     declareRenderParameters(s);

@@ -15,25 +15,6 @@ constexpr float kCube = 0.01f, kSpacing = 0.0125f;
 
 } // namespace
 
-const char* toString(BenchCase c) {
-    switch (c) {
-    case BenchCase::Still:
-        return "still";
-    case BenchCase::Tracking:
-        return "tracking";
-    case BenchCase::Streaming:
-        return "streaming";
-    }
-    return "?";
-}
-
-BenchCase benchCaseFromString(const std::string& name) {
-    for (BenchCase c : {BenchCase::Still, BenchCase::Tracking, BenchCase::Streaming})
-        if (name == toString(c))
-            return c;
-    throw Error("unknown case '" + name + "'; use still, tracking or streaming");
-}
-
 BenchApp::BenchApp(BenchCase benchCase, int objects) : m_case(benchCase), m_objects(objects) {}
 BenchApp::~BenchApp() = default;
 

@@ -7,8 +7,7 @@
 #include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <thirdeye/benchmark/BenchRunner.hpp>
-#include <thirdeye/config/ParameterList.hpp>
-#include <thirdeye/config/Schema.hpp>
+#include <thirdeye/config/Binder.hpp>
 #include <thirdeye/core/Stats.hpp>
 #include <thirdeye/input/SyntheticScene.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
@@ -27,15 +26,9 @@ struct Setting {
 };
 
 TrackerOptions optionsFor(const Setting& s, double markerSize) {
-    Schema schema;
-    declareTrackerParameters(schema);
-    ParameterList pl;
-    for (const auto& o : s.overrides)
-        pl.applyOverride(o);
-    pl.applyOverride("tracker.patternwidth=" + std::to_string(markerSize));
-    schema.validate(pl);
-    schema.applyDefaults(pl);
-    return trackerOptions(pl);
+    std::vector<std::string> overrides = s.overrides;
+    overrides.push_back("tracker.patternwidth=" + std::to_string(markerSize));
+    return optionsFrom<TrackerOptions>(overrides);
 }
 
 struct Sequence {

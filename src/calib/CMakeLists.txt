@@ -1,7 +1,6 @@
 te_add_module(calib
   SOURCES
     OutputFolder.cpp      # output paths checked before the work
-    MarkerFamily.cpp      # ArUco / AprilTag cell patterns
     SheetLayout.cpp       # printable sheets: where everything goes (mm)
     SheetWriter.cpp       # cairo: PDF, SVG, PNG; board .plf
     ImageList.cpp         # files, globs, folders

@@ -105,30 +105,6 @@ bool collinear(const std::vector<cv::Point3f>& p) {
 
 } // namespace
 
-const char* toString(PatternType type) {
-    return type == PatternType::Charuco ? "charuco" : "chessboard";
-}
-
-const char* toString(ViewReport::Status s) {
-    switch (s) {
-    case ViewReport::Status::Accepted:
-        return "accepted";
-    case ViewReport::Status::Unreadable:
-        return "unreadable";
-    case ViewReport::Status::NotFound:
-        return "pattern not found";
-    case ViewReport::Status::Blurred:
-        return "blurred";
-    case ViewReport::Status::TooFewCorners:
-        return "too few corners";
-    case ViewReport::Status::TooSimilar:
-        return "too similar";
-    case ViewReport::Status::Outlier:
-        return "outlier";
-    }
-    return "?";
-}
-
 std::string CalibrationPattern::describe() const {
     char buf[200];
     if (type == PatternType::Chessboard)

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
-#include <thirdeye/calib/MarkerFamily.hpp>
 #include <thirdeye/calib/SheetLayout.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
+#include <thirdeye/markers/MarkerFamily.hpp>
 
 namespace te {
 namespace {
@@ -238,18 +238,6 @@ QuietZone parseQuietZone(const std::string& specIn) {
     }
     throw Error("quiet zone '" + specIn +
                 "': give a number with a unit, in marker cells (2bits) or millimetres (5mm)");
-}
-
-const char* toString(SheetBoardKind kind) {
-    switch (kind) {
-    case SheetBoardKind::Grid:
-        return "grid";
-    case SheetBoardKind::Charuco:
-        return "charuco";
-    case SheetBoardKind::Chessboard:
-        return "chessboard";
-    }
-    return "grid";
 }
 
 BoardDefinition BoardSheetOptions::definition() const {

@@ -10,4 +10,5 @@ te_add_module(config
     Schema.cpp          # declarations, defaults, validation
     SchemaRules.cpp     # what one parameter accepts
     SchemaDocs.cpp      # defaultsText(), markdown()
+    Binder.cpp          # describe(Binder&, Options&): declare, read, store
   PUBLIC_LIBS thirdeye::core)

@@ -11,24 +11,6 @@
 
 namespace te {
 
-const char* toString(ValueType type) {
-    switch (type) {
-    case ValueType::Int:
-        return "int";
-    case ValueType::Float:
-        return "float";
-    case ValueType::Bool:
-        return "bool";
-    case ValueType::String:
-        return "string";
-    case ValueType::List:
-        return "list";
-    case ValueType::Group:
-        return "group";
-    }
-    return "?";
-}
-
 std::string SourceLocation::str() const {
     if (line <= 0)
         return file;

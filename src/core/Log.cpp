@@ -18,20 +18,6 @@ std::atomic<int> g_level{static_cast<int>(LogLevel::Info)};
 
 } // namespace
 
-const char* toString(LogLevel level) {
-    switch (level) {
-    case LogLevel::Debug:
-        return "debug";
-    case LogLevel::Info:
-        return "info";
-    case LogLevel::Warning:
-        return "warning";
-    case LogLevel::Error:
-        return "error";
-    }
-    return "?";
-}
-
 LogSink setLogSink(LogSink sink) {
     std::lock_guard lock(sinkMutex());
     LogSink previous = std::move(sinkRef());

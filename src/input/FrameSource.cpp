@@ -7,18 +7,6 @@
 
 namespace te {
 
-const char* toString(SourceState state) {
-    switch (state) {
-    case SourceState::Running:
-        return "running";
-    case SourceState::Ended:
-        return "ended";
-    case SourceState::Failed:
-        return "failed";
-    }
-    return "?";
-}
-
 FrameSource::~FrameSource() = default;
 
 void FrameSource::seek(std::int64_t) {

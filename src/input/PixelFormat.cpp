@@ -1,49 +1,20 @@
-#include <algorithm>
-#include <array>
-#include <cctype>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/input/Frame.hpp>
 
 namespace te {
-namespace {
-
-constexpr std::array<std::pair<PixelFormat, const char*>, 9> kNames = {{
-    {PixelFormat::BGR, "bgr"},
-    {PixelFormat::RGB, "rgb"},
-    {PixelFormat::BGRA, "bgra"},
-    {PixelFormat::RGBA, "rgba"},
-    {PixelFormat::GRAY, "gray"},
-    {PixelFormat::NV21, "nv21"},
-    {PixelFormat::NV12, "nv12"},
-    {PixelFormat::I420, "i420"},
-    {PixelFormat::YUYV, "yuyv"},
-}};
-
-} // namespace
-
-const char* toString(PixelFormat format) {
-    for (const auto& [f, name] : kNames)
-        if (f == format)
-            return name;
-    return "?";
-}
-
-PixelFormat pixelFormatFromString(const std::string& name) {
-    std::string key = name;
-    std::transform(key.begin(), key.end(), key.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    for (const auto& [f, n] : kNames)
-        if (key == n)
-            return f;
-    std::string list;
-    for (const auto& [f, n] : kNames)
-        list += (list.empty() ? "" : ", ") + std::string(n);
-    throw Error("unknown pixel format '" + name + "'; valid formats: " + list);
-}
-
 bool isYuv(PixelFormat format) {
     return format == PixelFormat::NV21 || format == PixelFormat::NV12 ||
            format == PixelFormat::I420 || format == PixelFormat::YUYV;
+}
+
+bool isPlanarYuv(PixelFormat format) {
+    return isYuv(format) && format != PixelFormat::YUYV;
+}
+
+cv::Size imageSizeOfStorage(PixelFormat format, cv::Size storage) {
+    if (isPlanarYuv(format))
+        return {storage.width, storage.height * 2 / 3};
+    return storage;
 }
 
 int storageType(PixelFormat format) {

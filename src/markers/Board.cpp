@@ -1,21 +1,10 @@
 #include <sstream>
+#include <thirdeye/config/Binder.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/markers/Board.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
 
 namespace te {
-
-const char* toString(BoardType type) {
-    switch (type) {
-    case BoardType::None:
-        return "none";
-    case BoardType::Grid:
-        return "grid";
-    case BoardType::Charuco:
-        return "charuco";
-    }
-    return "none";
-}
 
 int BoardDefinition::markerCount() const {
     switch (type) {
@@ -57,53 +46,42 @@ cv::Matx44d boardFromOpenCv(const BoardDefinition& def, const cv::aruco::Board& 
     return {1, 0, 0, -w, 0, 1, 0, -h, 0, 0, 1, 0, 0, 0, 0, 1};
 }
 
-void declareBoardParameters(Schema& s, const std::string& p) {
-    s.group(p, "A board of markers with one pose (ArUco grid or ChArUco); `thirdeye markers` "
+void describe(Binder& b, BoardDefinition& d) {
+    b.document("A board of markers with one pose (ArUco grid or ChArUco); `thirdeye markers` "
                "writes these keys beside the sheet it prints");
-    s.add(p + ".type", "none", "Board kind: none, an ArUco grid board, or a ChArUco board")
-        .oneOf({"none", "grid", "charuco"});
-    s.add(p + ".dictionary", "DICT_6X6_250",
-          "Dictionary of the board's markers (must be the tracker's dictionary)")
+    b.field("type", &d.type, "Board kind: none, an ArUco grid board, or a ChArUco board");
+    b.field("dictionary", &d.dictionary,
+            "Dictionary of the board's markers (must be the tracker's dictionary)")
         .oneOf(arucoDictionaryNames());
-    s.add(p + ".columns", 5, "Markers (grid) or chessboard squares (charuco) along x")
+    b.field("columns", &d.columns, "Markers (grid) or chessboard squares (charuco) along x")
         .range(1, 100);
-    s.add(p + ".rows", 7, "Markers (grid) or chessboard squares (charuco) along y").range(1, 100);
-    s.add(p + ".markersize", 0.04, "Side of one marker's black square").range(1e-6, 1e6).unit("m");
-    s.add(p + ".separation", 0.01, "Grid only: gap between neighbouring markers")
-        .range(0, 1e6)
-        .unit("m");
-    s.add(p + ".squaresize", 0.04, "ChArUco only: side of one chessboard square")
+    b.field("rows", &d.rows, "Markers (grid) or chessboard squares (charuco) along y")
+        .range(1, 100);
+    b.field("markersize", &d.markerSize, "Side of one marker's black square")
         .range(1e-6, 1e6)
         .unit("m");
-    s.add(p + ".firstid", 0, "Grid only: id of the top-left marker; ids grow along each row")
+    b.field("separation", &d.separation, "Grid only: gap between neighbouring markers")
+        .range(0, 1e6)
+        .unit("m");
+    b.field("squaresize", &d.squareSize, "ChArUco only: side of one chessboard square")
+        .range(1e-6, 1e6)
+        .unit("m");
+    b.field("firstid", &d.firstId, "Grid only: id of the top-left marker; ids grow along each row")
         .range(0, 1e6);
+    if (b.reading())
+        validateBoard(d, b.prefix());
 }
 
-namespace {
-
-BoardType boardTypeFromString(const std::string& name, const std::string& key) {
-    if (name == "none")
-        return BoardType::None;
-    if (name == "grid")
-        return BoardType::Grid;
-    if (name == "charuco")
-        return BoardType::Charuco;
-    throw Error(key + ": unknown board type '" + name + "'; valid: none, grid, charuco");
+void declareBoardParameters(Schema& s, const std::string& p) {
+    BoardDefinition d;
+    Binder b = Binder::declaring(s).scope(p);
+    describe(b, d);
 }
-
-} // namespace
 
 BoardDefinition boardDefinition(const ParameterList& pl, const std::string& p) {
     BoardDefinition d;
-    d.type = boardTypeFromString(pl.get<std::string>(p + ".type"), p + ".type");
-    d.dictionary = pl.get<std::string>(p + ".dictionary");
-    d.columns = pl.get<int>(p + ".columns");
-    d.rows = pl.get<int>(p + ".rows");
-    d.markerSize = pl.get<double>(p + ".markersize");
-    d.separation = pl.get<double>(p + ".separation");
-    d.squareSize = pl.get<double>(p + ".squaresize");
-    d.firstId = pl.get<int>(p + ".firstid");
-    validateBoard(d, p);
+    Binder b = Binder::reading(pl).scope(p);
+    describe(b, d);
     return d;
 }
 

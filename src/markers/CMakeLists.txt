@@ -1,3 +1,5 @@
 te_add_module(markers
   SOURCES Dictionary.cpp Board.cpp
-  PUBLIC_LIBS thirdeye::core thirdeye::config opencv_core opencv_aruco)
+    MarkerFamily.cpp    # the one table of ArUco / AprilTag families
+  PUBLIC_LIBS thirdeye::core thirdeye::config opencv_core opencv_aruco
+  PRIVATE_LIBS PkgConfig::apriltag)

@@ -12,69 +12,12 @@ namespace te {
 
 namespace {
 
-std::string lower(std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return s;
-}
-
 std::string glString(GLenum name) {
     const auto* s = glGetString(name);
     return s ? reinterpret_cast<const char*>(s) : "";
 }
 
 } // namespace
-
-ContextMode contextModeFromString(const std::string& name) {
-    const std::string n = lower(name);
-    if (n == "auto")
-        return ContextMode::Auto;
-    if (n == "window")
-        return ContextMode::Window;
-    if (n == "headless")
-        return ContextMode::Headless;
-    throw Error("screen.mode: unknown mode '" + name + "'; use one of: auto, window, headless");
-}
-
-const char* toString(ContextMode mode) {
-    switch (mode) {
-    case ContextMode::Auto:
-        return "auto";
-    case ContextMode::Window:
-        return "window";
-    case ContextMode::Headless:
-        return "headless";
-    }
-    return "?";
-}
-
-EglPlatform eglPlatformFromString(const std::string& name) {
-    const std::string n = lower(name);
-    if (n == "auto")
-        return EglPlatform::Auto;
-    if (n == "surfaceless")
-        return EglPlatform::Surfaceless;
-    if (n == "device")
-        return EglPlatform::Device;
-    if (n == "default")
-        return EglPlatform::Default;
-    throw Error("screen.egl.platform: unknown platform '" + name +
-                "'; use one of: auto, surfaceless, device, default");
-}
-
-const char* toString(EglPlatform platform) {
-    switch (platform) {
-    case EglPlatform::Auto:
-        return "auto";
-    case EglPlatform::Surfaceless:
-        return "surfaceless";
-    case EglPlatform::Device:
-        return "device";
-    case EglPlatform::Default:
-        return "default";
-    }
-    return "?";
-}
 
 void GlContext::queryInfo(std::string platform) {
     m_info.vendor = glString(GL_VENDOR);

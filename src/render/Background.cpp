@@ -14,45 +14,10 @@ namespace te {
 
 namespace {
 
-std::string lower(std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return s;
-}
-
-const char* formatName(PixelFormat f) {
-    switch (f) {
-    case PixelFormat::BGR:
-        return "bgr";
-    case PixelFormat::RGB:
-        return "rgb";
-    case PixelFormat::BGRA:
-        return "bgra";
-    case PixelFormat::RGBA:
-        return "rgba";
-    case PixelFormat::GRAY:
-        return "gray";
-    case PixelFormat::NV21:
-        return "nv21";
-    case PixelFormat::NV12:
-        return "nv12";
-    case PixelFormat::I420:
-        return "i420";
-    case PixelFormat::YUYV:
-        return "yuyv";
-    }
-    return "?";
-}
-
-bool yuv(PixelFormat f) {
-    return f == PixelFormat::NV21 || f == PixelFormat::NV12 || f == PixelFormat::I420 ||
-           f == PixelFormat::YUYV;
-}
-
 // The image size of a Frame-layout Mat in `format`, or throws.
 cv::Size imageSizeOf(const cv::Mat& m, PixelFormat f) {
     auto bad = [&](const char* want) {
-        return Error(std::string("background: a ") + formatName(f) + " frame must be " + want +
+        return Error(std::string("background: a ") + toString(f) + " frame must be " + want +
                      ", got " + cv::typeToString(m.type()) + " " + std::to_string(m.cols) + "x" +
                      std::to_string(m.rows));
     };
@@ -82,60 +47,12 @@ cv::Size imageSizeOf(const cv::Mat& m, PixelFormat f) {
             throw bad("CV_8UC1 of width x height*3/2 (even width and height)");
         if (f == PixelFormat::I420 && !m.isContinuous())
             throw bad("a continuous Mat");
-        return {m.cols, m.rows * 2 / 3};
+        return imageSizeOfStorage(f, m.size());
     }
     return m.size();
 }
 
 } // namespace
-
-FitMode fitModeFromString(const std::string& name) {
-    const auto n = lower(name);
-    if (n == "fit")
-        return FitMode::Fit;
-    if (n == "crop")
-        return FitMode::Crop;
-    if (n == "stretch")
-        return FitMode::Stretch;
-    throw Error("render.background.fit: unknown mode '" + name +
-                "'; use one of: fit, crop, stretch");
-}
-
-const char* toString(FitMode m) {
-    switch (m) {
-    case FitMode::Fit:
-        return "fit";
-    case FitMode::Crop:
-        return "crop";
-    case FitMode::Stretch:
-        return "stretch";
-    }
-    return "?";
-}
-
-BackgroundPath backgroundPathFromString(const std::string& name) {
-    const auto n = lower(name);
-    if (n == "auto")
-        return BackgroundPath::Auto;
-    if (n == "blit")
-        return BackgroundPath::Blit;
-    if (n == "shader")
-        return BackgroundPath::Shader;
-    throw Error("render.background.path: unknown path '" + name +
-                "'; use one of: auto, blit, shader");
-}
-
-const char* toString(BackgroundPath p) {
-    switch (p) {
-    case BackgroundPath::Auto:
-        return "auto";
-    case BackgroundPath::Blit:
-        return "blit";
-    case BackgroundPath::Shader:
-        return "shader";
-    }
-    return "?";
-}
 
 Background::Background(const BackgroundOptions& options) : m_options(options) {
     glGenVertexArrays(1, &m_vao);
@@ -212,8 +129,8 @@ void Background::upload(const cv::Mat& pixels, PixelFormat format) {
 
     BackgroundPath path = m_options.path;
     if (path == BackgroundPath::Auto)
-        path = (yuv(format) || undistorting()) ? BackgroundPath::Shader : BackgroundPath::Blit;
-    if (path == BackgroundPath::Blit && yuv(format))
+        path = (isYuv(format) || undistorting()) ? BackgroundPath::Shader : BackgroundPath::Blit;
+    if (path == BackgroundPath::Blit && isYuv(format))
         throw Error(std::string("render.background.path = blit cannot show ") + formatName(format) +
                     " frames: YUV is converted to RGB in the shader; use auto or shader");
     if (path == BackgroundPath::Blit && undistorting())

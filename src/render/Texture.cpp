@@ -94,38 +94,6 @@ void applyWrap(GLenum target, TextureWrap wrap) {
 
 } // namespace
 
-const char* toString(TextureFormat f) {
-    switch (f) {
-    case TextureFormat::R8:
-        return "R8";
-    case TextureFormat::RG8:
-        return "RG8";
-    case TextureFormat::RGB8:
-        return "RGB8";
-    case TextureFormat::RGBA8:
-        return "RGBA8";
-    case TextureFormat::R16F:
-        return "R16F";
-    case TextureFormat::RG16F:
-        return "RG16F";
-    case TextureFormat::RGBA16F:
-        return "RGBA16F";
-    case TextureFormat::R32F:
-        return "R32F";
-    case TextureFormat::RG32F:
-        return "RG32F";
-    case TextureFormat::RGBA32F:
-        return "RGBA32F";
-    case TextureFormat::Depth16:
-        return "Depth16";
-    case TextureFormat::Depth24:
-        return "Depth24";
-    case TextureFormat::Depth32F:
-        return "Depth32F";
-    }
-    return "?";
-}
-
 bool isDepthFormat(TextureFormat f) {
     return f == TextureFormat::Depth16 || f == TextureFormat::Depth24 ||
            f == TextureFormat::Depth32F;

@@ -2,55 +2,35 @@
 
 #include <algorithm>
 #include <apriltag/apriltag.h>
-#include <apriltag/tag16h5.h>
-#include <apriltag/tag25h9.h>
-#include <apriltag/tag36h11.h>
-#include <apriltag/tagStandard41h12.h>
 #include <cmath>
 #include <thirdeye/core/Error.hpp>
+#include <thirdeye/markers/MarkerFamily.hpp>
 
 namespace te {
+
+const std::vector<std::string>& aprilTagFamilyNames() {
+    return MarkerFamily::detectableAprilTagNames();
+}
+
 namespace {
 
-struct FamilyEntry {
-    const char* name;
-    apriltag_family_t* (*create)();
-    void (*destroy)(apriltag_family_t*);
-};
-
-const FamilyEntry kFamilies[] = {
-    {"tag36h11", tag36h11_create, tag36h11_destroy},
-    {"tag25h9", tag25h9_create, tag25h9_destroy},
-    {"tag16h5", tag16h5_create, tag16h5_destroy},
-    {"tagStandard41h12", tagStandard41h12_create, tagStandard41h12_destroy},
-};
+MarkerFamily detectableFamily(const std::string& name) {
+    const auto& names = aprilTagFamilyNames();
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+        std::string list;
+        for (const auto& n : names)
+            list += (list.empty() ? "" : ", ") + n;
+        throw Error("tracker.apriltag.family: unknown AprilTag family '" + name +
+                    "'; valid names: " + list);
+    }
+    return MarkerFamily::byName(name);
+}
 
 } // namespace
 
-const std::vector<std::string>& aprilTagFamilyNames() {
-    static const std::vector<std::string> names = [] {
-        std::vector<std::string> n;
-        for (const auto& f : kFamilies)
-            n.emplace_back(f.name);
-        return n;
-    }();
-    return names;
-}
-
-AprilTagBackend::AprilTagBackend(const AprilTagOptions& options) : m_options(options) {
-    for (const auto& f : kFamilies) {
-        if (options.family == f.name) {
-            m_family = f.create();
-            m_destroyFamily = f.destroy;
-        }
-    }
-    if (!m_family) {
-        std::string list;
-        for (const auto& n : aprilTagFamilyNames())
-            list += (list.empty() ? "" : ", ") + n;
-        throw Error("tracker.apriltag.family: unknown AprilTag family '" + options.family +
-                    "'; valid names: " + list);
-    }
+AprilTagBackend::AprilTagBackend(const AprilTagOptions& options)
+    : m_options(options), m_familyHandle(detectableFamily(options.family)),
+      m_family(m_familyHandle.aprilTagFamily()) {
     m_detector = apriltag_detector_create();
     apriltag_detector_add_family_bits(m_detector, m_family, std::clamp(options.maxHamming, 0, 3));
     m_detector->quad_decimate = static_cast<float>(std::max(1.0, options.quadDecimate));
@@ -63,8 +43,6 @@ AprilTagBackend::AprilTagBackend(const AprilTagOptions& options) : m_options(opt
 AprilTagBackend::~AprilTagBackend() {
     if (m_detector)
         apriltag_detector_destroy(m_detector);
-    if (m_family)
-        m_destroyFamily(m_family);
 }
 
 int AprilTagBackend::idCount() const {

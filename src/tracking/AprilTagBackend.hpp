@@ -1,11 +1,12 @@
 // AprilTagBackend: MarkerDetector on the AprilTag 3 C library. Owns the
-// detector and the family (freed in the destructor); frames are wrapped as
+// detector (freed in the destructor) and a handle on its te::MarkerFamily; frames are wrapped as
 // image_u8_t without copying. Corners are mapped to the ArUco order and
 // pixel convention (see AprilTagBackend.cpp).
 #pragma once
 
 #include "MarkerDetector.hpp"
 
+#include <thirdeye/markers/MarkerFamily.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
 
 struct apriltag_detector;
@@ -26,8 +27,8 @@ public:
 
 private:
     AprilTagOptions m_options;
+    MarkerFamily m_familyHandle; // owns the family (shared, immutable)
     apriltag_family* m_family = nullptr;
-    void (*m_destroyFamily)(apriltag_family*) = nullptr;
     apriltag_detector* m_detector = nullptr;
 };
 

@@ -11,6 +11,7 @@
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
+#include <thirdeye/markers/MarkerFamily.hpp>
 #include <thirdeye/tracking/Pose.hpp>
 
 namespace te {
@@ -26,28 +27,11 @@ std::string typeName(int type) {
     return std::string("CV_") + d + "C" + std::to_string(cn);
 }
 
-bool isPlanarYuv(PixelFormat f) {
-    return isYuv(f) && f != PixelFormat::YUYV;
-}
-
 // The image size a frame describes, also for hand-made frames without `size`.
 cv::Size imageSizeOf(const Frame& f) {
     if (f.size.width > 0 && f.size.height > 0)
         return f.size;
-    if (isPlanarYuv(f.format))
-        return {f.pixels.cols, f.pixels.rows * 2 / 3};
-    return f.pixels.size();
-}
-
-// The apriltag family a DICT_APRILTAG_* board dictionary must match.
-const char* aprilTagDictionaryFor(const std::string& family) {
-    if (family == "tag36h11")
-        return "DICT_APRILTAG_36h11";
-    if (family == "tag25h9")
-        return "DICT_APRILTAG_25h9";
-    if (family == "tag16h5")
-        return "DICT_APRILTAG_16h5";
-    return nullptr;
+    return imageSizeOfStorage(f.format, f.pixels.size());
 }
 
 } // namespace
@@ -66,13 +50,20 @@ MarkerTracker::MarkerTracker(const TrackerOptions& options, CameraModel camera,
                             ") differs from tracker.aruco.dictionary (" + options.aruco.dictionary +
                             "): the tracker detects one dictionary; set both to the same name");
         } else {
-            const char* want = aprilTagDictionaryFor(options.apriltag.family);
-            if (!want)
+            // The board's DICT_APRILTAG_* dictionary must match the family.
+            const std::string want =
+                MarkerFamily::byName(options.apriltag.family).openCvDictionary();
+            if (want.empty()) {
+                std::string usable;
+                for (const auto& n : MarkerFamily::detectableAprilTagNames())
+                    if (!MarkerFamily::byName(n).openCvDictionary().empty())
+                        usable += (usable.empty() ? "" : ", ") + n;
                 throw Error("tracker.board: boards are not available with AprilTag family " +
                             options.apriltag.family +
-                            " (no OpenCV dictionary); use tag36h11, tag25h9 or tag16h5");
+                            " (no OpenCV dictionary); use one of: " + usable);
+            }
             if (arucoDictionaryId(b.dictionary) != arucoDictionaryId(want))
-                throw Error(std::string("tracker.board.dictionary (") + b.dictionary +
+                throw Error("tracker.board.dictionary (" + b.dictionary +
                             ") does not match tracker.apriltag.family (" + options.apriltag.family +
                             "): set it to " + want);
         }

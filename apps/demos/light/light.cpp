@@ -16,12 +16,21 @@ namespace te::demos {
 
 namespace {
 
+/// lightdemo.*: the read-out.
+struct LightDemoOptions {
+    bool readout = true;
+};
+
+void describe(Binder& b, LightDemoOptions& o) {
+    auto l = b.group("lightdemo", "The light demo's read-out");
+    l.field("readout", &o.readout, "Write the estimate and draw its direction on the image");
+}
+
 class LightDemo : public App {
 protected:
     void declareParameters(Schema& s) override {
         fx::declareSceneParameters(s, "sphere", 0.05);
-        s.group("lightdemo", "The light demo's read-out");
-        s.add("lightdemo.readout", true, "Write the estimate and draw its direction on the image");
+        declareOptions<LightDemoOptions>(s);
     }
 
     void initialize() override {
@@ -34,7 +43,7 @@ protected:
         const CameraModel cam = camera().scaledTo(frame().size);
         m_light.setCamera(cam.intrinsics().K, frame().size);
         m_camera = cam;
-        m_readout = config().get<bool>("lightdemo.readout");
+        m_readout = readOptions<LightDemoOptions>(config()).readout;
         m_lightStage = stats().stage("light");
         m_shadowStage = stats().stage("shadow");
         m_panel.create(schema(), config(), context().isWindow(), {"light", "shadow"});

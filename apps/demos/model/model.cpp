@@ -10,6 +10,7 @@
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <thirdeye/app/App.hpp>
+#include <thirdeye/config/Binder.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/render/GlState.hpp>
@@ -19,36 +20,51 @@ namespace te::demos {
 
 namespace {
 
+/// model.*: what stands on the markers.
+struct ModelOptions {
+    std::string file;            // OBJ or glTF; empty: the procedural `shape`
+    std::string shape = "torus"; // cube, sphere, torus, plane
+    std::string up = "y";        // the file's up axis: y or z
+    float size = 0.04f;          // largest extent, m (0: as in the file)
+    std::vector<float> color{0.85f, 0.55f, 0.2f};
+    float spin = 30;                             // deg/s about the marker's normal
+    int copies = 1;                              // per marker, on a ring
+    int marker = -1;                             // only on this id (-1: every marker)
+    std::vector<float> light{-0.4f, 0.6f, 0.7f}; // towards the light, camera space
+    float ambient = 0.3f;
+};
+
+void describe(Binder& b, ModelOptions& o) {
+    auto m = b.group("model", "The model demo: what stands on the markers");
+    m.field("file", &o.file, "OBJ or glTF file to show (empty: the procedural model.shape)");
+    m.field("shape", &o.shape, "Procedural shape when model.file is empty")
+        .oneOf({"cube", "sphere", "torus", "plane"});
+    m.field("up", &o.up, "The file's up axis, stood along the marker's z (shapes: z)")
+        .oneOf({"y", "z"});
+    m.field("size", &o.size, "Largest extent of the model on the marker (0: as in the file)")
+        .range(0, 100)
+        .unit("m");
+    m.field("color", &o.color,
+            "Colour of shapes and of file parts without a material: r, g, b in 0..1")
+        .range(0, 1);
+    m.field("spin", &o.spin, "Rotation about the marker's normal").range(-3600, 3600).unit("deg/s");
+    m.field("copies", &o.copies, "Copies per marker, on a ring (one instanced draw)")
+        .range(1, 10000);
+    m.field("marker", &o.marker, "Only on the marker with this id (-1: every marker)").atLeast(-1);
+    m.field("light", &o.light,
+            "Direction towards the light in camera space (x right, y up, z to the viewer)");
+    m.field("ambient", &o.ambient, "Ambient light level").range(0, 1);
+}
+
 class ModelDemo : public App {
 protected:
-    void declareParameters(Schema& s) override {
-        s.group("model", "The model demo: what stands on the markers");
-        s.add("model.file", "", "OBJ or glTF file to show (empty: the procedural model.shape)");
-        s.add("model.shape", "torus", "Procedural shape when model.file is empty")
-            .oneOf({"cube", "sphere", "torus", "plane"});
-        s.add("model.up", "y", "The file's up axis, stood along the marker's z (shapes: z)")
-            .oneOf({"y", "z"});
-        s.add("model.size", 0.04, "Largest extent of the model on the marker (0: as in the file)")
-            .range(0, 100)
-            .unit("m");
-        s.addList("model.color", ValueType::Float, {0.85, 0.55, 0.2},
-                  "Colour of shapes and of file parts without a material: r, g, b in 0..1")
-            .range(0, 1);
-        s.add("model.spin", 30.0, "Rotation about the marker's normal")
-            .range(-3600, 3600)
-            .unit("deg/s");
-        s.add("model.copies", 1, "Copies per marker, on a ring (one instanced draw)")
-            .range(1, 10000);
-        s.add("model.marker", -1, "Only on the marker with this id (-1: every marker)").atLeast(-1);
-        s.addList("model.light", ValueType::Float, {-0.4, 0.6, 0.7},
-                  "Direction towards the light in camera space (x right, y up, z to the viewer)");
-        s.add("model.ambient", 0.3, "Ambient light level").range(0, 1);
-    }
+    void declareParameters(Schema& s) override { declareOptions<ModelOptions>(s); }
 
     void initialize() override {
         const auto& c = config();
-        const std::string file = c.get<std::string>("model.file");
-        const auto colour = c.get<std::vector<float>>("model.color");
+        const auto o = readOptions<ModelOptions>(c);
+        const std::string& file = o.file;
+        const auto& colour = o.color;
         const Material base{.name = "model.color",
                             .diffuse = {colour[0], colour[1], colour[2], 1.0f},
                             .specular = glm::vec3(0.35f),
@@ -56,7 +72,7 @@ protected:
         ModelData data;
         bool zUp = true;
         if (file.empty()) {
-            data = ModelData::fromMesh(MeshData::shape(c.get<std::string>("model.shape")), base);
+            data = ModelData::fromMesh(MeshData::shape(o.shape), base);
         } else {
             try {
                 data = ModelData::load(file);
@@ -65,7 +81,7 @@ protected:
             }
             // Parts without a material of their own (the last, default one) get model.color.
             data.materials.back() = base;
-            zUp = c.get<std::string>("model.up") == "z";
+            zUp = o.up == "z";
         }
         const Bounds b = data.bounds();
         // Fit: base centre to the origin, up axis to the marker's z, scale to model.size.
@@ -75,21 +91,21 @@ protected:
             orient = glm::rotate(glm::mat4(1), glm::half_pi<float>(), glm::vec3(1, 0, 0));
             base0 = {b.center().x, b.min.y, b.center().z};
         }
-        const float size = c.get<float>("model.size");
+        const float size = o.size;
         const float extent = std::max({b.size().x, b.size().y, b.size().z});
         const float scale = size > 0 && extent > 0 ? size / extent : 1.0f;
         m_fit = glm::scale(glm::mat4(1), glm::vec3(scale)) * orient *
                 glm::translate(glm::mat4(1), -base0);
-        m_radius = c.get<int>("model.copies") > 1 ? 0.6f * std::max(size, extent * scale) : 0.0f;
+        m_radius = o.copies > 1 ? 0.6f * std::max(size, extent * scale) : 0.0f;
         m_model = Model(data);
         m_shader = loadShader("model.vert", "model.frag");
-        const auto light = c.get<std::vector<float>>("model.light");
+        const auto& light = o.light;
         m_light = glm::normalize(glm::vec3(light[0], light[1], light[2]));
-        m_spin = glm::radians(c.get<float>("model.spin"));
-        m_only = c.get<int>("model.marker");
-        m_copies = c.get<int>("model.copies");
-        m_ambient = c.get<float>("model.ambient");
-        logInfo("model demo: " + (file.empty() ? c.get<std::string>("model.shape") : file) + ", " +
+        m_spin = glm::radians(o.spin);
+        m_only = o.marker;
+        m_copies = o.copies;
+        m_ambient = o.ambient;
+        logInfo("model demo: " + (file.empty() ? o.shape : file) + ", " +
                 std::to_string(data.triangleCount()) + " triangles");
     }
 

@@ -19,6 +19,7 @@
 #include <opencv2/calib3d.hpp>
 #include <optional>
 #include <thirdeye/app/App.hpp>
+#include <thirdeye/config/Binder.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/effects/EffectsOptions.hpp>
 #include <thirdeye/effects/LightEstimator.hpp>
@@ -36,56 +37,78 @@
 
 namespace te::demos::fx {
 
-inline void declareSceneParameters(Schema& s, const std::string& shape, double size) {
-    s.group("scene", "The virtual object of the effects demos and where it stands");
-    s.add("scene.file", "", "OBJ or glTF file (empty: the procedural scene.shape)");
-    s.add("scene.shape", shape, "Procedural shape when scene.file is empty")
+/// scene.* and ui.*: the object, where it stands, and the tuning panel.
+struct SceneOptions {
+    std::string file;            // OBJ or glTF; empty: the procedural `shape`
+    std::string shape = "torus"; // cube, sphere, torus
+    std::string up = "y";        // the file's up axis: y or z
+    float size = 0.05f;          // largest extent, m
+    float tilt = 0;              // deg about the marker's x axis
+    float lift = 0;              // m above the marker
+    std::vector<float> offset{0.0f, 0.0f};
+    std::vector<float> color{0.85f, 0.55f, 0.2f};
+    float spin = 20; // deg/s about the marker's normal
+    bool companion = true;
+    bool everyMarker = true;
+    int anchor = -1;
+    std::string poseMode = "tracked"; // tracked, fixed, corners
+    std::vector<double> rvec{0.0, 0.0, 0.0}, tvec{0.0, 0.0, 0.5};
+    std::vector<double> corners{}, poseSize{0.168, 0.238};
+    bool panel = true;
+    std::string saveFile = "thirdeye-tuned.plf";
+};
+
+inline void describe(Binder& b, SceneOptions& o) {
+    auto s = b.group("scene", "The virtual object of the effects demos and where it stands");
+    s.field("file", &o.file, "OBJ or glTF file (empty: the procedural scene.shape)");
+    s.field("shape", &o.shape, "Procedural shape when scene.file is empty")
         .oneOf({"cube", "sphere", "torus"});
-    s.add("scene.up", "y", "The file's up axis, stood along the marker's z (shapes: z)")
+    s.field("up", &o.up, "The file's up axis, stood along the marker's z (shapes: z)")
         .oneOf({"y", "z"});
-    s.add("scene.size", size, "Largest extent of the object").range(0.001, 100).unit("m");
-    s.add("scene.tilt", 0.0, "Rotation about the marker's x axis (a torus on its rim: 90)")
+    s.field("size", &o.size, "Largest extent of the object").range(0.001, 100).unit("m");
+    s.field("tilt", &o.tilt, "Rotation about the marker's x axis (a torus on its rim: 90)")
         .range(-180, 180)
         .unit("deg");
-    s.add("scene.lift", 0.0, "Height of the object's base above the marker")
+    s.field("lift", &o.lift, "Height of the object's base above the marker")
         .range(-10, 10)
         .unit("m");
-    s.addList("scene.offset", ValueType::Float, {0.0, 0.0},
-              "Where on the marker the object stands: x, y from its centre")
+    s.field("offset", &o.offset, "Where on the marker the object stands: x, y from its centre")
         .unit("m");
-    s.addList("scene.color", ValueType::Float, {0.85, 0.55, 0.2},
-              "Colour of shapes and of file parts without a material: r, g, b in 0..1")
+    s.field("color", &o.color,
+            "Colour of shapes and of file parts without a material: r, g, b in 0..1")
         .range(0, 1);
-    s.add("scene.spin", 20.0, "Rotation about the marker's normal")
-        .range(-3600, 3600)
-        .unit("deg/s");
-    s.add("scene.companion", true,
-          "A small ball floating beside the object (objects shadowing each other)");
-    s.add("scene.everymarker", true,
-          "An object on every marker found (all in the anchor's world), not just the anchor");
-    s.add("scene.anchor", -1,
-          "Marker whose coordinates are the effects' world (-1: the first found; a tracked "
-          "board, tracker.board, takes precedence)")
+    s.field("spin", &o.spin, "Rotation about the marker's normal").range(-3600, 3600).unit("deg/s");
+    s.field("companion", &o.companion,
+            "A small ball floating beside the object (objects shadowing each other)");
+    s.field("everymarker", &o.everyMarker,
+            "An object on every marker found (all in the anchor's world), not just the anchor");
+    s.field("anchor", &o.anchor,
+            "Marker whose coordinates are the effects' world (-1: the first found; a tracked "
+            "board, tracker.board, takes precedence)")
         .atLeast(-1);
-    s.add("scene.pose.mode", "tracked",
-          "tracked: from the tracker; fixed: scene.pose.rvec/tvec; corners: solved from "
-          "scene.pose.corners, the image of a scene.pose.size rectangle centred on the origin")
+    s.field("pose.mode", &o.poseMode,
+            "tracked: from the tracker; fixed: scene.pose.rvec/tvec; corners: solved from "
+            "scene.pose.corners, the image of a scene.pose.size rectangle centred on the origin")
         .oneOf({"tracked", "fixed", "corners"});
-    s.addList("scene.pose.rvec", ValueType::Float, {0.0, 0.0, 0.0},
-              "fixed: rotation (Rodrigues) world -> OpenCV camera");
-    s.addList("scene.pose.tvec", ValueType::Float, {0.0, 0.0, 0.5},
-              "fixed: translation world -> OpenCV camera")
-        .unit("m");
-    s.addList("scene.pose.corners", ValueType::Float, {},
-              "corners: image positions x, y of the rectangle's top-left, top-right, "
-              "bottom-right, bottom-left corners (8 values)")
+    s.field("pose.rvec", &o.rvec, "fixed: rotation (Rodrigues) world -> OpenCV camera");
+    s.field("pose.tvec", &o.tvec, "fixed: translation world -> OpenCV camera").unit("m");
+    s.field("pose.corners", &o.corners,
+            "corners: image positions x, y of the rectangle's top-left, top-right, "
+            "bottom-right, bottom-left corners (8 values)")
         .unit("px");
-    s.addList("scene.pose.size", ValueType::Float, {0.168, 0.238},
-              "corners: width (x) and height (y) of that rectangle")
+    s.field("pose.size", &o.poseSize, "corners: width (x) and height (y) of that rectangle")
         .unit("m");
-    s.group("ui", "The live tuning panel (windowed mode)");
-    s.add("ui.panel", true, "Show the tuning panel in a window (Tab hides it)");
-    s.add("ui.savefile", "thirdeye-tuned.plf", "Where the panel's Save button writes");
+    auto ui = b.group("ui", "The live tuning panel (windowed mode)");
+    ui.field("panel", &o.panel, "Show the tuning panel in a window (Tab hides it)");
+    ui.field("savefile", &o.saveFile, "Where the panel's Save button writes");
+}
+
+inline void declareSceneParameters(Schema& s, const std::string& shape, double size) {
+    SceneOptions o;
+    o.shape = shape;
+    o.size = static_cast<float>(size);
+    Binder b = Binder::declaring(s);
+    describe(b, o);
 }
 
 struct SceneObject {
@@ -99,16 +122,17 @@ struct SceneObject {
     float spin = 0, angle = 0;
 
     void load(const ParameterList& c) {
-        const auto colour = c.get<std::vector<float>>("scene.color");
+        const auto o = readOptions<SceneOptions>(c);
+        const auto& colour = o.color;
         const Material base{.name = "scene.color",
                             .diffuse = {colour[0], colour[1], colour[2], 1.0f},
                             .specular = glm::vec3(0.3f),
                             .shininess = 48.0f};
-        const std::string file = c.get<std::string>("scene.file");
+        const std::string& file = o.file;
         ModelData data;
         bool zUp = true;
         if (file.empty()) {
-            data = ModelData::fromMesh(MeshData::shape(c.get<std::string>("scene.shape")), base);
+            data = ModelData::fromMesh(MeshData::shape(o.shape), base);
         } else {
             try {
                 data = ModelData::load(file);
@@ -116,30 +140,28 @@ struct SceneObject {
                 throw Error(c.locationOf("scene.file").str() + ": scene.file: " + e.what());
             }
             data.materials.back() = base;
-            zUp = c.get<std::string>("scene.up") == "z";
+            zUp = o.up == "z";
         }
         glm::mat4 orient(1.0f);
         if (!zUp)
             orient = glm::rotate(glm::mat4(1), glm::half_pi<float>(), glm::vec3(1, 0, 0));
-        orient = glm::rotate(glm::mat4(1), glm::radians(c.get<float>("scene.tilt")),
-                             glm::vec3(1, 0, 0)) *
-                 orient;
+        orient = glm::rotate(glm::mat4(1), glm::radians(o.tilt), glm::vec3(1, 0, 0)) * orient;
         // Stand the oriented model on z = 0, centred, scaled to scene.size.
         const Bounds ob = worldBounds(data.bounds(), orient);
         const float extent = std::max({ob.size().x, ob.size().y, ob.size().z});
-        const float scale = extent > 0 ? c.get<float>("scene.size") / extent : 1.0f;
-        const auto offset = c.get<std::vector<float>>("scene.offset");
+        const float scale = extent > 0 ? o.size / extent : 1.0f;
+        const auto& offset = o.offset;
         const glm::vec2 at = offset.size() >= 2 ? glm::vec2(offset[0], offset[1]) : glm::vec2(0);
-        place = glm::translate(glm::mat4(1), {at.x, at.y, c.get<float>("scene.lift")});
+        place = glm::translate(glm::mat4(1), {at.x, at.y, o.lift});
         fit = glm::scale(glm::mat4(1), glm::vec3(scale)) *
               glm::translate(glm::mat4(1), -glm::vec3(ob.center().x, ob.center().y, ob.min.z)) *
               orient;
         model = Model(data);
         bounds = worldBounds(data.bounds(), place * fit);
-        spin = glm::radians(c.get<float>("scene.spin"));
-        hasCompanion = c.get<bool>("scene.companion");
+        spin = glm::radians(o.spin);
+        hasCompanion = o.companion;
         if (hasCompanion) {
-            const float r = 0.18f * c.get<float>("scene.size");
+            const float r = 0.18f * o.size;
             companion = Model(ModelData::fromMesh(
                 MeshData::sphere(r), {.diffuse = {0.35f, 0.7f, 0.4f, 1.0f}, .shininess = 64.0f}));
             const glm::vec3 beside(bounds.max.x + 1.6f * r, bounds.center().y,
@@ -172,23 +194,24 @@ struct SceneObject {
 class Anchor {
 public:
     void configure(const ParameterList& c, const CameraModel& camera, cv::Size frame) {
-        m_anchorId = c.get<int>("scene.anchor");
-        m_every = c.get<bool>("scene.everymarker");
-        const std::string mode = c.get<std::string>("scene.pose.mode");
+        const auto o = readOptions<SceneOptions>(c);
+        m_anchorId = o.anchor;
+        m_every = o.everyMarker;
+        const std::string& mode = o.poseMode;
         m_board = boardDefinition(c, "tracker.board");
         if (mode == "tracked")
             return;
         cv::Vec3d rvec, tvec;
         if (mode == "fixed") {
-            const auto r = c.get<std::vector<double>>("scene.pose.rvec");
-            const auto t = c.get<std::vector<double>>("scene.pose.tvec");
+            const auto& r = o.rvec;
+            const auto& t = o.tvec;
             if (r.size() != 3 || t.size() != 3)
                 throw Error("scene.pose.rvec and scene.pose.tvec: need 3 values each");
             rvec = {r[0], r[1], r[2]};
             tvec = {t[0], t[1], t[2]};
         } else {
-            const auto k = c.get<std::vector<double>>("scene.pose.corners");
-            const auto sz = c.get<std::vector<double>>("scene.pose.size");
+            const auto& k = o.corners;
+            const auto& sz = o.poseSize;
             if (k.size() != 8)
                 throw Error("scene.pose.corners: needs 8 values (x, y of 4 corners), got " +
                             std::to_string(k.size()));
@@ -322,14 +345,14 @@ class PanelHost {
 public:
     void create(const Schema& schema, const ParameterList& config, bool window,
                 std::vector<std::string> live) {
-        if (!window || !config.get<bool>("ui.panel"))
+        if (!window || !readOptions<SceneOptions>(config).panel)
             return;
         m_model = std::make_unique<ParameterPanel>(
             schema, config, std::move(live),
             std::vector<std::string>{"tracker.backend", "tracker.aruco", "tracker.filter",
                                      "tracker.video"});
         m_panel = std::make_unique<TuningPanel>(
-            *m_model, TuningPanelOptions{.saveFile = config.get<std::string>("ui.savefile")});
+            *m_model, TuningPanelOptions{.saveFile = readOptions<SceneOptions>(config).saveFile});
         m_seen = m_model->revision();
     }
     bool active() const { return m_panel != nullptr; }

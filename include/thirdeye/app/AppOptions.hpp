@@ -6,7 +6,7 @@
 //   app    = { frames = 0; fpslimit = 0; }
 //   output = { video = out/demo.mp4; still = out/demo.png; }
 //
-//   te::Schema s; te::declareAppParameters(s);
+//   te::Schema s; te::declareAppParameters(s);  // describe() through a declaring Binder
 //   te::AppOptions o = te::appOptions(pl);    // pl validated against s
 #pragma once
 
@@ -39,6 +39,9 @@ struct AppOptions {
     bool pipeline = false;    // read and track the next frame on a worker while rendering
 };
 
+class Binder;
+/// Declares or reads windowtitle, demo and the screen, app and output groups.
+void describe(Binder& b, AppOptions& options);
 void declareAppParameters(Schema& schema);
 AppOptions appOptions(const ParameterList& pl);
 

@@ -19,6 +19,7 @@
 #include <glm/mat4x4.hpp>
 #include <string>
 #include <thirdeye/app/App.hpp>
+#include <thirdeye/core/EnumNames.hpp>
 #include <thirdeye/render/Model.hpp>
 #include <thirdeye/render/effects/LitPass.hpp>
 #include <thirdeye/render/effects/ShadowMap.hpp>
@@ -27,10 +28,17 @@
 namespace te {
 
 enum class BenchCase { Still, Tracking, Streaming };
-/// "still", "tracking", "streaming".
-const char* toString(BenchCase c);
-/// Throws te::Error listing the names.
-BenchCase benchCaseFromString(const std::string& name);
+template <>
+struct EnumNames<BenchCase> {
+    static constexpr const char* kind = "case";
+    static constexpr EnumName<BenchCase> table[] = {{BenchCase::Still, "still"},
+                                                    {BenchCase::Tracking, "tracking"},
+                                                    {BenchCase::Streaming, "streaming"}};
+};
+/// "still", "tracking", "streaming"; throws te::Error listing them.
+inline BenchCase benchCaseFromString(const std::string& name) {
+    return fromString<BenchCase>(name);
+}
 
 class BenchApp : public App {
 public:

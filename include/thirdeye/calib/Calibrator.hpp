@@ -36,13 +36,18 @@
 #include <string>
 #include <thirdeye/calib/CoverageReport.hpp>
 #include <thirdeye/core/CameraIntrinsics.hpp>
+#include <thirdeye/core/EnumNames.hpp>
 #include <vector>
 
 namespace te {
 
 enum class PatternType { Chessboard, Charuco };
-/// "chessboard", "charuco".
-const char* toString(PatternType type);
+template <>
+struct EnumNames<PatternType> {
+    static constexpr const char* kind = "pattern type";
+    static constexpr EnumName<PatternType> table[] = {{PatternType::Chessboard, "chessboard"},
+                                                      {PatternType::Charuco, "charuco"}};
+};
 
 struct CalibrationPattern {
     PatternType type = PatternType::Chessboard;
@@ -96,8 +101,18 @@ struct ViewReport {
     double error = -1; // px RMS reprojection error in the final fit (or the fit that dropped it)
     bool used() const { return status == Status::Accepted; }
 };
-/// "accepted", "unreadable", "not found", "blurred", ...
-const char* toString(ViewReport::Status status);
+template <>
+struct EnumNames<ViewReport::Status> {
+    static constexpr const char* kind = "view status";
+    static constexpr EnumName<ViewReport::Status> table[] = {
+        {ViewReport::Status::Accepted, "accepted"},
+        {ViewReport::Status::Unreadable, "unreadable"},
+        {ViewReport::Status::NotFound, "pattern not found"},
+        {ViewReport::Status::Blurred, "blurred"},
+        {ViewReport::Status::TooFewCorners, "too few corners"},
+        {ViewReport::Status::TooSimilar, "too similar"},
+        {ViewReport::Status::Outlier, "outlier"}};
+};
 
 struct CalibrationResult {
     CameraIntrinsics camera; // K, distortion (1xN), imageSize

@@ -26,6 +26,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
+#include <thirdeye/core/EnumNames.hpp>
 #include <thirdeye/markers/Board.hpp>
 #include <vector>
 
@@ -67,8 +68,14 @@ struct SheetOptions {
 };
 
 enum class SheetBoardKind { Grid, Charuco, Chessboard };
-/// "grid", "charuco", "chessboard".
-const char* toString(SheetBoardKind kind);
+template <>
+struct EnumNames<SheetBoardKind> {
+    static constexpr const char* kind = "board kind";
+    static constexpr EnumName<SheetBoardKind> table[] = {
+        {SheetBoardKind::Grid, "grid"},
+        {SheetBoardKind::Charuco, "charuco"},
+        {SheetBoardKind::Chessboard, "chessboard"}};
+};
 
 struct BoardSheetOptions {
     SheetBoardKind kind = SheetBoardKind::Grid;

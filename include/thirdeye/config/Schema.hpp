@@ -3,16 +3,15 @@
 // filled in, values validated, `thirdeye config --defaults` and the Markdown
 // reference docs/configuration.md.
 //
-// Each component declares its group in a free function next to its Options
-// struct, and reads the struct back from a validated ParameterList:
+// Components do not call add() themselves: each Options struct has one
+// describe(Binder&, Options&) (config/Binder.hpp) that declares its fields
+// here — the struct's defaults are the defaults — and reads them back from a
+// validated ParameterList. add() is the primitive underneath:
 //
-//   void declareInputParameters(te::Schema& s) {
-//       s.group("input", "Where frames come from");
-//       s.add("input.mode", "synthetic", "Frame source")
-//           .oneOf({"camera", "video", "image", "synthetic"});
-//       s.add("input.size.width", 1920, "Requested frame width").range(16, 16384).unit("px");
-//   }
-//   InputOptions inputOptions(const te::ParameterList& pl);   // pl.get<...>() per field
+//   s.group("input", "Where frames come from");
+//   s.add("input.mode", "synthetic", "Frame source")
+//       .oneOf({"camera", "video", "image", "synthetic"});
+//   s.add("input.size.width", 1920, "Requested frame width").range(16, 16384).unit("px");
 //
 // The type of a parameter is the type of its default: `1920` declares an int,
 // `30.0` a float (ints are accepted for it), `"x"` a string, `true` a bool, a

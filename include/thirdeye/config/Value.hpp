@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <thirdeye/core/EnumNames.hpp>
 #include <variant>
 #include <vector>
 
@@ -15,8 +16,13 @@ namespace te {
 
 enum class ValueType { Int, Float, Bool, String, List, Group };
 
-/// "int", "float", "bool", "string", "list", "group".
-const char* toString(ValueType type);
+template <>
+struct EnumNames<ValueType> {
+    static constexpr const char* kind = "value type";
+    static constexpr EnumName<ValueType> table[] = {
+        {ValueType::Int, "int"},       {ValueType::Float, "float"}, {ValueType::Bool, "bool"},
+        {ValueType::String, "string"}, {ValueType::List, "list"},   {ValueType::Group, "group"}};
+};
 
 /// Where a value was written: a file position, or a pseudo-file such as
 /// "--set" or "<default>" (line 0 when there is no position).

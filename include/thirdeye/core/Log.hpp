@@ -12,6 +12,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <thirdeye/core/EnumNames.hpp>
 #include <vector>
 
 namespace te {
@@ -40,7 +41,14 @@ inline void logError(std::string_view m) {
     log(LogLevel::Error, m);
 }
 
-const char* toString(LogLevel level);
+template <>
+struct EnumNames<LogLevel> {
+    static constexpr const char* kind = "log level";
+    static constexpr EnumName<LogLevel> table[] = {{LogLevel::Debug, "debug"},
+                                                   {LogLevel::Info, "info"},
+                                                   {LogLevel::Warning, "warning"},
+                                                   {LogLevel::Error, "error"}};
+};
 
 /// RAII capture of every message while it lives (for tests and the UI).
 class LogCapture {

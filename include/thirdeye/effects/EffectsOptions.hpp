@@ -26,23 +26,46 @@
 #include <string>
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/config/Schema.hpp>
+#include <thirdeye/core/EnumNames.hpp>
 
 namespace te {
 
 enum class ShadowFilter { None, Pcf, Poisson };
+template <>
+struct EnumNames<ShadowFilter> {
+    static constexpr const char* kind = "shadow filter";
+    static constexpr EnumName<ShadowFilter> table[] = {{ShadowFilter::None, "none"},
+                                                       {ShadowFilter::Pcf, "pcf"},
+                                                       {ShadowFilter::Poisson, "poisson"}};
+};
 /// "none", "pcf", "poisson"; throws te::Error listing them.
-ShadowFilter shadowFilterFromString(const std::string& name);
-const char* toString(ShadowFilter filter);
+inline ShadowFilter shadowFilterFromString(const std::string& name) {
+    return fromString<ShadowFilter>(name);
+}
 
 enum class LightType { Directional, Spot };
+template <>
+struct EnumNames<LightType> {
+    static constexpr const char* kind = "light type";
+    static constexpr EnumName<LightType> table[] = {{LightType::Directional, "directional"},
+                                                    {LightType::Spot, "spot"}};
+};
 /// "directional", "spot"; throws te::Error listing them.
-LightType lightTypeFromString(const std::string& name);
-const char* toString(LightType type);
+inline LightType lightTypeFromString(const std::string& name) {
+    return fromString<LightType>(name);
+}
 
 enum class RefractionMode { Screen, Cubemap };
+template <>
+struct EnumNames<RefractionMode> {
+    static constexpr const char* kind = "refraction mode";
+    static constexpr EnumName<RefractionMode> table[] = {{RefractionMode::Screen, "screen"},
+                                                         {RefractionMode::Cubemap, "cubemap"}};
+};
 /// "screen", "cubemap"; throws te::Error listing them.
-RefractionMode refractionModeFromString(const std::string& name);
-const char* toString(RefractionMode mode);
+inline RefractionMode refractionModeFromString(const std::string& name) {
+    return fromString<RefractionMode>(name);
+}
 
 /// The light that casts shadows (world coordinates, see above).
 struct ShadowLight {
@@ -116,6 +139,12 @@ struct EffectsOptions {
     LightEstimationOptions light{};
 };
 
+class Binder;
+/// Declare or read the shadow, refraction and light groups (see Binder.hpp).
+void describe(Binder& b, ShadowOptions& options);
+void describe(Binder& b, RefractionOptions& options);
+void describe(Binder& b, LightEstimationOptions& options);
+void describe(Binder& b, EffectsOptions& options);
 /// Declares the shadow, refraction and light groups.
 void declareEffectsParameters(Schema& schema);
 ShadowOptions shadowOptions(const ParameterList& pl);

@@ -18,20 +18,36 @@
 #include <optional>
 #include <string>
 #include <thirdeye/core/CameraIntrinsics.hpp>
+#include <thirdeye/core/EnumNames.hpp>
 #include <vector>
 
 namespace te {
 
 enum class PixelFormat { BGR, RGB, BGRA, RGBA, GRAY, NV21, NV12, I420, YUYV };
 
-/// "bgr", "rgb", "bgra", "rgba", "gray", "nv21", "nv12", "i420", "yuyv".
-const char* toString(PixelFormat format);
+/// The one list of pixel format names (config, CLI, messages).
+template <>
+struct EnumNames<PixelFormat> {
+    static constexpr const char* kind = "pixel format";
+    static constexpr const char* valid = "valid formats";
+    static constexpr EnumName<PixelFormat> table[] = {
+        {PixelFormat::BGR, "bgr"},   {PixelFormat::RGB, "rgb"},   {PixelFormat::BGRA, "bgra"},
+        {PixelFormat::RGBA, "rgba"}, {PixelFormat::GRAY, "gray"}, {PixelFormat::NV21, "nv21"},
+        {PixelFormat::NV12, "nv12"}, {PixelFormat::I420, "i420"}, {PixelFormat::YUYV, "yuyv"}};
+};
 /// Parses the names above (case-insensitive); throws te::Error listing them.
-PixelFormat pixelFormatFromString(const std::string& name);
+inline PixelFormat pixelFormatFromString(const std::string& name) {
+    return fromString<PixelFormat>(name);
+}
 /// The Mat shape the format needs for an image of `size` (rows, cols, type).
 cv::Size storageSize(PixelFormat format, cv::Size size);
 int storageType(PixelFormat format);
 bool isYuv(PixelFormat format);
+/// NV21, NV12, I420: the one-Mat 4:2:0 layouts (YUYV is packed).
+bool isPlanarYuv(PixelFormat format);
+/// The image size of a Mat of `storage` size in `format`'s layout (the
+/// inverse of storageSize: height * 2 / 3 for the planar YUV formats).
+cv::Size imageSizeOfStorage(PixelFormat format, cv::Size storage);
 
 /// What a synthetic frame was rendered from: the exact answer for the tracker.
 struct MarkerTruth {

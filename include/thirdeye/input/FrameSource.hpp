@@ -34,8 +34,19 @@ enum class SourceState { Running, Ended, Failed };
 /// What a source does with bad input: stop with a te::Error, or warn and go on.
 enum class OnError { Error, Skip };
 
-/// "running", "ended", "failed".
-const char* toString(SourceState state);
+template <>
+struct EnumNames<SourceState> {
+    static constexpr const char* kind = "source state";
+    static constexpr EnumName<SourceState> table[] = {{SourceState::Running, "running"},
+                                                      {SourceState::Ended, "ended"},
+                                                      {SourceState::Failed, "failed"}};
+};
+template <>
+struct EnumNames<OnError> {
+    static constexpr const char* kind = "error policy";
+    static constexpr EnumName<OnError> table[] = {{OnError::Error, "error"},
+                                                  {OnError::Skip, "skip"}};
+};
 
 struct SourceInfo {
     std::string mode;             // "camera", "video", "image", "synthetic", ...

@@ -48,9 +48,19 @@ struct InputOptions {
     SyntheticOptions synthetic;       // size, fps and pixelFormat are taken from above
 };
 
-/// "camera", "video", "image", "synthetic".
-const char* toString(InputOptions::Mode mode);
+template <>
+struct EnumNames<InputOptions::Mode> {
+    static constexpr const char* kind = "input mode";
+    static constexpr EnumName<InputOptions::Mode> table[] = {
+        {InputOptions::Mode::Camera, "camera"},
+        {InputOptions::Mode::Video, "video"},
+        {InputOptions::Mode::Image, "image"},
+        {InputOptions::Mode::Synthetic, "synthetic"}};
+};
 
+class Binder;
+/// Declares or reads the whole `input` group (see Binder.hpp).
+void describe(Binder& b, InputOptions& options);
 void declareInputParameters(Schema& schema);
 InputOptions inputOptions(const ParameterList& pl);
 

@@ -69,6 +69,15 @@ struct SyntheticTrajectory {
     double margin = 16; // sweep: px between the marker's corners and the image border
 };
 
+template <>
+struct EnumNames<SyntheticTrajectory::Mode> {
+    static constexpr const char* kind = "trajectory mode";
+    static constexpr EnumName<SyntheticTrajectory::Mode> table[] = {
+        {SyntheticTrajectory::Mode::Static, "static"},
+        {SyntheticTrajectory::Mode::Orbit, "orbit"},
+        {SyntheticTrajectory::Mode::Sweep, "sweep"}};
+};
+
 /// Image degradations; each is off at 0.
 struct SyntheticDegradations {
     double noise = 2.0;         // Gaussian noise sigma, grey levels
@@ -113,6 +122,20 @@ struct SyntheticOptions {
     SyntheticTrajectory trajectory;
     int supersample = 2; // marker samples per pixel along each axis (1..4)
     SyntheticDegradations degrade;
+};
+
+template <>
+struct EnumNames<SyntheticOptions::Layout> {
+    static constexpr const char* kind = "layout";
+    static constexpr EnumName<SyntheticOptions::Layout> table[] = {
+        {SyntheticOptions::Layout::Grid, "grid"},
+        {SyntheticOptions::Layout::Positions, "positions"}};
+};
+template <>
+struct EnumNames<SyntheticOptions::Texture> {
+    static constexpr const char* kind = "table texture";
+    static constexpr EnumName<SyntheticOptions::Texture> table[] = {
+        {SyntheticOptions::Texture::Wood, "wood"}, {SyntheticOptions::Texture::Plain, "plain"}};
 };
 
 class SyntheticScene {

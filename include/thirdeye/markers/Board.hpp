@@ -35,13 +35,18 @@
 #include <string>
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/config/Schema.hpp>
+#include <thirdeye/core/EnumNames.hpp>
 
 namespace te {
 
 enum class BoardType { None, Grid, Charuco };
 
-/// "none", "grid", "charuco".
-const char* toString(BoardType type);
+template <>
+struct EnumNames<BoardType> {
+    static constexpr const char* kind = "board type";
+    static constexpr EnumName<BoardType> table[] = {
+        {BoardType::None, "none"}, {BoardType::Grid, "grid"}, {BoardType::Charuco, "charuco"}};
+};
 
 struct BoardDefinition {
     BoardType type = BoardType::None;
@@ -67,6 +72,10 @@ struct BoardDefinition {
 /// coordinates as described at the top of this file.
 cv::Matx44d boardFromOpenCv(const BoardDefinition& def, const cv::aruco::Board& board);
 
+class Binder;
+/// Declares or reads the keys `type` ... `firstid` under b's prefix (and
+/// documents that group); when reading, then validateBoard(def, b.prefix()).
+void describe(Binder& b, BoardDefinition& def);
 /// Declares the keys `<prefix>.type` ... `<prefix>.firstid` (default prefix
 /// "tracker.board", which declareTrackerParameters uses).
 void declareBoardParameters(Schema& schema, const std::string& prefix = "tracker.board");

@@ -17,14 +17,23 @@
 #include <memory>
 #include <opencv2/core/types.hpp>
 #include <string>
+#include <thirdeye/core/EnumNames.hpp>
 #include <thirdeye/platform/Events.hpp>
 
 namespace te {
 
 enum class ContextMode { Auto, Window, Headless };
-/// "auto", "window", "headless"; throws te::Error listing them.
-ContextMode contextModeFromString(const std::string& name);
-const char* toString(ContextMode mode);
+template <>
+struct EnumNames<ContextMode> {
+    static constexpr const char* kind = "screen mode";
+    static constexpr EnumName<ContextMode> table[] = {{ContextMode::Auto, "auto"},
+                                                      {ContextMode::Window, "window"},
+                                                      {ContextMode::Headless, "headless"}};
+};
+/// "auto", "window", "headless" (any case); throws te::Error listing them.
+inline ContextMode contextModeFromString(const std::string& name) {
+    return fromString<ContextMode>(name);
+}
 
 struct WindowOptions {
     int width = 1280; // framebuffer size in pixels (ignored when fullscreen)
@@ -43,9 +52,18 @@ enum class EglPlatform {
     Device,      // EGL_EXT_platform_device: a GPU chosen by index (NVIDIA, Mesa)
     Default,     // eglGetDisplay(EGL_DEFAULT_DISPLAY)
 };
-/// "auto", "surfaceless", "device", "default"; throws te::Error listing them.
-EglPlatform eglPlatformFromString(const std::string& name);
-const char* toString(EglPlatform platform);
+template <>
+struct EnumNames<EglPlatform> {
+    static constexpr const char* kind = "EGL platform";
+    static constexpr EnumName<EglPlatform> table[] = {{EglPlatform::Auto, "auto"},
+                                                      {EglPlatform::Surfaceless, "surfaceless"},
+                                                      {EglPlatform::Device, "device"},
+                                                      {EglPlatform::Default, "default"}};
+};
+/// "auto", "surfaceless", "device", "default" (any case); throws te::Error listing them.
+inline EglPlatform eglPlatformFromString(const std::string& name) {
+    return fromString<EglPlatform>(name);
+}
 
 struct EglOptions {
     EglPlatform platform = EglPlatform::Auto;

@@ -38,14 +38,29 @@
 namespace te {
 
 enum class FitMode { Fit, Crop, Stretch };
-/// "fit", "crop", "stretch"; throws te::Error listing them.
-FitMode fitModeFromString(const std::string& name);
-const char* toString(FitMode mode);
+template <>
+struct EnumNames<FitMode> {
+    static constexpr const char* kind = "fit mode";
+    static constexpr EnumName<FitMode> table[] = {
+        {FitMode::Fit, "fit"}, {FitMode::Crop, "crop"}, {FitMode::Stretch, "stretch"}};
+};
+/// "fit", "crop", "stretch" (any case); throws te::Error listing them.
+inline FitMode fitModeFromString(const std::string& name) {
+    return fromString<FitMode>(name);
+}
 
 enum class BackgroundPath { Auto, Blit, Shader };
-/// "auto", "blit", "shader"; throws te::Error listing them.
-BackgroundPath backgroundPathFromString(const std::string& name);
-const char* toString(BackgroundPath path);
+template <>
+struct EnumNames<BackgroundPath> {
+    static constexpr const char* kind = "background path";
+    static constexpr EnumName<BackgroundPath> table[] = {{BackgroundPath::Auto, "auto"},
+                                                         {BackgroundPath::Blit, "blit"},
+                                                         {BackgroundPath::Shader, "shader"}};
+};
+/// "auto", "blit", "shader" (any case); throws te::Error listing them.
+inline BackgroundPath backgroundPathFromString(const std::string& name) {
+    return fromString<BackgroundPath>(name);
+}
 
 struct BackgroundOptions {
     FitMode fit = FitMode::Fit;

@@ -24,6 +24,9 @@ struct RenderOptions {
     std::filesystem::path shaderDirectory{}; // empty: embedded shaders only
 };
 
+class Binder;
+/// Declares or reads the `render` group (see Binder.hpp).
+void describe(Binder& b, RenderOptions& options);
 void declareRenderParameters(Schema& schema);
 RenderOptions renderOptions(const ParameterList& pl);
 

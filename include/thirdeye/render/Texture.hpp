@@ -19,6 +19,7 @@
 #include <array>
 #include <filesystem>
 #include <opencv2/core/mat.hpp>
+#include <thirdeye/core/EnumNames.hpp>
 
 namespace te {
 
@@ -37,7 +38,23 @@ enum class TextureFormat {
     Depth24,
     Depth32F,
 };
-const char* toString(TextureFormat format);
+template <>
+struct EnumNames<TextureFormat> {
+    static constexpr const char* kind = "texture format";
+    static constexpr EnumName<TextureFormat> table[] = {{TextureFormat::R8, "R8"},
+                                                        {TextureFormat::RG8, "RG8"},
+                                                        {TextureFormat::RGB8, "RGB8"},
+                                                        {TextureFormat::RGBA8, "RGBA8"},
+                                                        {TextureFormat::R16F, "R16F"},
+                                                        {TextureFormat::RG16F, "RG16F"},
+                                                        {TextureFormat::RGBA16F, "RGBA16F"},
+                                                        {TextureFormat::R32F, "R32F"},
+                                                        {TextureFormat::RG32F, "RG32F"},
+                                                        {TextureFormat::RGBA32F, "RGBA32F"},
+                                                        {TextureFormat::Depth16, "Depth16"},
+                                                        {TextureFormat::Depth24, "Depth24"},
+                                                        {TextureFormat::Depth32F, "Depth32F"}};
+};
 bool isDepthFormat(TextureFormat format);
 /// The format a Mat of `matType` (CV_8UC1..4, CV_32FC1/2/4) uploads into; throws te::Error
 /// otherwise.

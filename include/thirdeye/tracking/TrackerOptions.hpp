@@ -17,6 +17,7 @@
 #include <string>
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/config/Schema.hpp>
+#include <thirdeye/core/EnumNames.hpp>
 #include <thirdeye/markers/Board.hpp>
 #include <thirdeye/tracking/CameraModel.hpp>
 #include <thirdeye/tracking/PoseFilter.hpp>
@@ -30,9 +31,21 @@ enum class TrackerBackend { Aruco, AprilTag };
 /// full resolution, intersected; the default).
 enum class CornerRefinement { None, Subpix, Contour, AprilTag, Edges };
 
-/// "aruco", "apriltag" / "none", "subpix", "contour", "apriltag", "edges".
-const char* toString(TrackerBackend backend);
-const char* toString(CornerRefinement method);
+template <>
+struct EnumNames<TrackerBackend> {
+    static constexpr const char* kind = "tracker backend";
+    static constexpr EnumName<TrackerBackend> table[] = {{TrackerBackend::Aruco, "aruco"},
+                                                         {TrackerBackend::AprilTag, "apriltag"}};
+};
+template <>
+struct EnumNames<CornerRefinement> {
+    static constexpr const char* kind = "corner refinement";
+    static constexpr EnumName<CornerRefinement> table[] = {{CornerRefinement::Edges, "edges"},
+                                                           {CornerRefinement::Subpix, "subpix"},
+                                                           {CornerRefinement::Contour, "contour"},
+                                                           {CornerRefinement::AprilTag, "apriltag"},
+                                                           {CornerRefinement::None, "none"}};
+};
 
 /// OpenCV ArUco (cv::aruco::DetectorParameters; names in brackets).
 struct ArucoOptions {
@@ -116,6 +129,10 @@ struct TrackerOptions {
     BoardDefinition board;
 };
 
+class Binder;
+/// Declares or reads the whole `tracker` group (and tracker.board, see
+/// Board.hpp); when reading, also checks settings that cannot work together.
+void describe(Binder& b, TrackerOptions& options);
 /// Declares the whole `tracker` group (and tracker.board, see Board.hpp).
 void declareTrackerParameters(Schema& schema);
 /// Reads the tracker's options from validated parameters; throws te::Error

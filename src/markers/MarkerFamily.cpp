@@ -9,9 +9,9 @@
 #include <cctype>
 #include <cstdlib>
 #include <opencv2/aruco.hpp>
-#include <thirdeye/calib/MarkerFamily.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
+#include <thirdeye/markers/MarkerFamily.hpp>
 
 namespace te {
 
@@ -24,20 +24,32 @@ struct MarkerFamily::Impl {
 
 namespace {
 
+// The one table of AprilTag families.
 struct AprilEntry {
     const char* name;
     apriltag_family_t* (*create)();
     void (*destroy)(apriltag_family_t*);
+    const char* openCv; // OpenCV's dictionary with the same codes, or nullptr
+    /// Position in the tracker's list of families (the order its schema and
+    /// docs/configuration.md show); 0: not offered to the apriltag backend.
+    int detectOrder;
 };
 
 const AprilEntry kApril[] = {
-    {"tag16h5", tag16h5_create, tag16h5_destroy},
-    {"tag25h9", tag25h9_create, tag25h9_destroy},
-    {"tag36h10", tag36h10_create, tag36h10_destroy},
-    {"tag36h11", tag36h11_create, tag36h11_destroy},
-    {"tagStandard41h12", tagStandard41h12_create, tagStandard41h12_destroy},
-    {"tagStandard52h13", tagStandard52h13_create, tagStandard52h13_destroy},
+    {"tag16h5", tag16h5_create, tag16h5_destroy, "DICT_APRILTAG_16h5", 3},
+    {"tag25h9", tag25h9_create, tag25h9_destroy, "DICT_APRILTAG_25h9", 2},
+    {"tag36h10", tag36h10_create, tag36h10_destroy, "DICT_APRILTAG_36h10", 0},
+    {"tag36h11", tag36h11_create, tag36h11_destroy, "DICT_APRILTAG_36h11", 1},
+    {"tagStandard41h12", tagStandard41h12_create, tagStandard41h12_destroy, nullptr, 4},
+    {"tagStandard52h13", tagStandard52h13_create, tagStandard52h13_destroy, nullptr, 0},
 };
+
+const AprilEntry* aprilEntry(const std::string& name) {
+    for (const auto& e : kApril)
+        if (name == e.name)
+            return &e;
+    return nullptr;
+}
 
 std::string lower(std::string s) {
     std::transform(s.begin(), s.end(), s.begin(),
@@ -58,6 +70,23 @@ const std::vector<std::string>& MarkerFamily::aprilTagNames() {
         std::vector<std::string> n;
         for (const auto& e : kApril)
             n.emplace_back(e.name);
+        return n;
+    }();
+    return names;
+}
+
+const std::vector<std::string>& MarkerFamily::detectableAprilTagNames() {
+    static const std::vector<std::string> names = [] {
+        std::vector<const AprilEntry*> offered;
+        for (const auto& e : kApril)
+            if (e.detectOrder > 0)
+                offered.push_back(&e);
+        std::sort(offered.begin(), offered.end(), [](const AprilEntry* a, const AprilEntry* b) {
+            return a->detectOrder < b->detectOrder;
+        });
+        std::vector<std::string> n;
+        for (const auto* e : offered)
+            n.emplace_back(e->name);
         return n;
     }();
     return names;
@@ -101,6 +130,15 @@ const std::string& MarkerFamily::name() const {
 }
 bool MarkerFamily::isAprilTag() const {
     return m_impl->april != nullptr;
+}
+apriltag_family* MarkerFamily::aprilTagFamily() const {
+    return m_impl->april.get();
+}
+std::string MarkerFamily::openCvDictionary() const {
+    if (!m_impl->april)
+        return m_impl->name;
+    const AprilEntry* e = aprilEntry(m_impl->name);
+    return e && e->openCv ? e->openCv : "";
 }
 int MarkerFamily::count() const {
     return m_impl->count;
