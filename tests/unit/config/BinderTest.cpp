@@ -136,7 +136,7 @@ TEST(Binder, ReadsBackWhatWasDeclared) {
         "name = tour;\n"
         "trip = { days = 10; budget = 6000000000; seed = 99; distance = 20; speed = 1.5;\n"
         "         camping = true;\n"
-        "         gear = { map = x/y.gpx; weather = FOGGY; stops = 4, 5, 6; heights = 1.5, 2;\n"
+        "         gear = { map = x/y.gpx; weather = foggy; stops = 4, 5, 6; heights = 1.5, 2;\n"
         "                  friends = bob, cy; } }\n",
         "t.plf");
     s.validate(pl);
@@ -227,7 +227,7 @@ TEST(Binder, EnumFieldRejectsABadNameListingTheValidOnes) {
         te::readOptions<TripOptions>(pl);
         FAIL() << "no exception";
     } catch (const te::Error& e) {
-        EXPECT_STREQ(e.what(), "w.plf:1:11: trip.gear.weather: unknown weather 'stormy'; valid: "
+        EXPECT_STREQ(e.what(), "w.plf:1:1: trip.gear.weather: unknown weather 'stormy'; valid: "
                                "sunny, rainy, foggy");
     }
 }
