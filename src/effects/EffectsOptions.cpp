@@ -46,10 +46,10 @@ template <glm::length_t N>
 struct BindTraits<glm::vec<N, float>> {
     static constexpr ValueType type = ValueType::List, elementType = ValueType::Float;
     static Value toValue(const glm::vec<N, float>& v) {
-        Value::List list;
+        std::vector<float> list(static_cast<std::size_t>(N));
         for (glm::length_t i = 0; i < N; ++i)
-            list.push_back(Value(shortestDouble(v[i])));
-        return Value(std::move(list));
+            list[static_cast<std::size_t>(i)] = v[i];
+        return BindTraits<std::vector<float>>::toValue(list);
     }
     static glm::vec<N, float> read(const ParameterList& pl, std::string_view path) {
         const auto v = BindTraits<std::vector<float>>::read(pl, path);

@@ -112,8 +112,15 @@ struct BindTraits<std::vector<T>,
     static constexpr ValueType elementType = BindTraits<T>::type;
     static Value toValue(const std::vector<T>& v) {
         Value::List list;
-        for (const T& e : v)
-            list.push_back(BindTraits<T>::toValue(e));
+        list.reserve(v.size());
+        for (const T& e : v) {
+            // Constructed in place: moving temporary Values trips GCC 12's
+            // -Wmaybe-uninitialized on std::variant.
+            if constexpr (std::is_same_v<T, float>)
+                list.emplace_back(shortestDouble(e));
+            else
+                list.emplace_back(e);
+        }
         return Value(std::move(list));
     }
     static std::vector<T> read(const ParameterList& pl, std::string_view path) {
