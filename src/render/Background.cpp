@@ -131,7 +131,7 @@ void Background::upload(const cv::Mat& pixels, PixelFormat format) {
     if (path == BackgroundPath::Auto)
         path = (isYuv(format) || undistorting()) ? BackgroundPath::Shader : BackgroundPath::Blit;
     if (path == BackgroundPath::Blit && isYuv(format))
-        throw Error(std::string("render.background.path = blit cannot show ") + formatName(format) +
+        throw Error(std::string("render.background.path = blit cannot show ") + toString(format) +
                     " frames: YUV is converted to RGB in the shader; use auto or shader");
     if (path == BackgroundPath::Blit && undistorting())
         throw Error("render.background.path = blit cannot undistort; use auto or shader");
