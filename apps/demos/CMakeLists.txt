@@ -16,7 +16,7 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/Demos.inc CONTENT "${_te_demo_
 add_library(te_demos STATIC Demos.cpp ${_te_demo_sources})
 target_include_directories(te_demos PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(te_demos PUBLIC thirdeye::app PRIVATE opencv_imgproc)
-target_link_libraries(te_demos PRIVATE thirdeye::effects thirdeye::ui opencv_calib3d)
+target_link_libraries(te_demos PRIVATE thirdeye::scene thirdeye::effects opencv_calib3d)
 te_set_warnings(te_demos)
 # `thirdeye run` (apps/thirdeye/CmdRun.cpp) needs the registry.
 target_link_libraries(thirdeye PRIVATE te_demos)

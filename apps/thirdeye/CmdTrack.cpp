@@ -255,7 +255,7 @@ int runTrack(const TrackArgs& a) {
     // Summary.
     std::ostream& e = std::cerr;
     e << "thirdeye track: " << frames << " frames from " << info.name << ", backend "
-      << toString(trOpt.backend) << "; markers in " << withMarkers << " frames";
+      << trOpt.backend << "; markers in " << withMarkers << " frames";
     if (trOpt.board.type != BoardType::None)
         e << ", board pose in " << boardFound << " frames";
     e << "\n";

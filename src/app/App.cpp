@@ -30,6 +30,9 @@ void App::addOverride(const std::string& assignment) {
     d->args.overrides.push_back(assignment);
 }
 
+void App::addInputHandler(InputHandler& handler) {
+    d->inputHandlers.push_back(&handler);
+}
 void App::setStopFlag(const std::atomic<bool>* flag) {
     d->stopFlag = flag;
 }
@@ -124,12 +127,35 @@ void App::setup() {
     d->renderStage = d->stats.stage("render");
 
     d->context = createGlContext(d->options.context);
+    // Input handlers (a panel) see each event first; the app's own handlers
+    // get what none of them used.
+    auto taken = [this](auto&& use) {
+        for (InputHandler* h : d->inputHandlers)
+            if (use(*h))
+                return true;
+        return false;
+    };
     d->context->setCallbacks({
-        .key = [this](Key k, KeyAction a, int mods) { onKey(k, a, mods); },
-        .mouseButton = [this](MouseButton b, bool p, double x,
-                              double y) { onMouseButton(b, p, x, y); },
-        .mouseMove = [this](double x, double y) { onMouseMove(x, y); },
-        .scroll = [this](double dx, double dy) { onScroll(dx, dy); },
+        .key =
+            [this, taken](Key k, KeyAction a, int mods) {
+                if (!taken([&](InputHandler& h) { return h.key(k, a, mods); }))
+                    onKey(k, a, mods);
+            },
+        .mouseButton =
+            [this, taken](MouseButton b, bool p, double x, double y) {
+                if (!taken([&](InputHandler& h) { return h.mouseButton(b, p); }))
+                    onMouseButton(b, p, x, y);
+            },
+        .mouseMove =
+            [this, taken](double x, double y) {
+                if (!taken([&](InputHandler& h) { return h.mouseMove(x, y); }))
+                    onMouseMove(x, y);
+            },
+        .scroll =
+            [this, taken](double dx, double dy) {
+                if (!taken([&](InputHandler& h) { return h.scroll(dx, dy); }))
+                    onScroll(dx, dy);
+            },
         .resize = {},
     });
     logInfo("OpenGL: " + d->context->info().renderer + ", " + d->context->info().version + " (" +

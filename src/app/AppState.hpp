@@ -16,6 +16,7 @@
 namespace te {
 
 struct App::State {
+    std::vector<InputHandler*> inputHandlers; // addInputHandler(), first added first asked
     AppArguments args;
     const std::atomic<bool>* stopFlag = nullptr;
     Schema schema;

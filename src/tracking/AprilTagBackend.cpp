@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <apriltag/apriltag.h>
 #include <cmath>
+#include <thirdeye/config/Binder.hpp>
 #include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/Log.hpp>
+#include <thirdeye/markers/Board.hpp>
+#include <thirdeye/markers/Dictionary.hpp>
 #include <thirdeye/markers/MarkerFamily.hpp>
+#include <thirdeye/tracking/DetectorRegistry.hpp>
 
 namespace te {
 
@@ -77,6 +82,71 @@ void AprilTagBackend::detect(const cv::Mat& gray, double /*minSidePx*/, cv::Poin
         out.push_back(d);
     }
     apriltag_detections_destroy(detections);
+}
+
+std::string AprilTagBackend::markerSet() const {
+    return m_options.family;
+}
+
+void AprilTagBackend::checkBoard(const BoardDefinition& b) const {
+    // The board's DICT_APRILTAG_* dictionary must match the family.
+    const std::string want = MarkerFamily::byName(m_options.family).openCvDictionary();
+    if (want.empty()) {
+        std::string usable;
+        for (const auto& n : MarkerFamily::detectableAprilTagNames())
+            if (!MarkerFamily::byName(n).openCvDictionary().empty())
+                usable += (usable.empty() ? "" : ", ") + n;
+        throw Error("tracker.board: boards are not available with AprilTag family " +
+                    m_options.family + " (no OpenCV dictionary); use one of: " + usable);
+    }
+    if (arucoDictionaryId(b.dictionary) != arucoDictionaryId(want))
+        throw Error("tracker.board.dictionary (" + b.dictionary +
+                    ") does not match tracker.apriltag.family (" + m_options.family +
+                    "): set it to " + want);
+}
+
+namespace {
+
+void describeAprilTag(Binder& tracker, TrackerOptions& o) {
+    AprilTagOptions& at = o.apriltag;
+    auto ap = tracker.group("apriltag", "AprilTag 3 backend (apriltag_detector_t)");
+    ap.field("family", &at.family, "Tag family").oneOf(aprilTagFamilyNames());
+    ap.field("quaddecimate", &at.quadDecimate,
+             "Find quads at 1/n resolution (faster, slightly less accurate); decoding stays at "
+             "full resolution")
+        .range(1, 8);
+    ap.field("quadsigma", &at.quadSigma, "Gaussian blur before segmentation; noisy images like 0.8")
+        .range(0, 10)
+        .unit("px");
+    ap.field("threads", &at.threads, "Worker threads").range(1, 64);
+    ap.field("refineedges", &at.refineEdges,
+             "Snap quad edges to strong image gradients (recommended with decimation)");
+    ap.field("decodesharpening", &at.decodeSharpening,
+             "Sharpening of the decoded image; helps small tags")
+        .range(0, 10);
+    ap.field("maxhamming", &at.maxHamming,
+             "Bit errors corrected when decoding (more finds damaged tags, and more false ids)")
+        .range(0, 3);
+
+    if (!tracker.reading() || o.backend != "apriltag")
+        return;
+    if (o.threshold >= 0)
+        logWarning("tracker.threshold = " + std::to_string(o.threshold) +
+                   " has no effect: ARToolKitPlus's fixed threshold has no counterpart in the "
+                   "apriltag backend, which binarises adaptively (tune tracker.apriltag.quadsigma)");
+    if (std::abs(o.borderWidth - 0.125) > 1e-9)
+        logWarning("tracker.borderwidth has no effect with the apriltag backend: each family has "
+                   "its own border");
+}
+
+} // namespace
+
+DetectorBackend apriltagDetectorBackend() {
+    return {.name = "apriltag",
+            .describe = describeAprilTag,
+            .create = [](const TrackerOptions& o) -> std::unique_ptr<MarkerDetector> {
+                return std::make_unique<AprilTagBackend>(o.apriltag);
+            }};
 }
 
 } // namespace te

@@ -4,7 +4,7 @@
 // pixel convention (see AprilTagBackend.cpp).
 #pragma once
 
-#include "MarkerDetector.hpp"
+#include <thirdeye/tracking/MarkerDetector.hpp>
 
 #include <thirdeye/markers/MarkerFamily.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
@@ -24,6 +24,8 @@ public:
     void detect(const cv::Mat& gray, double minSidePx, cv::Point2f offset,
                 std::vector<Detection>& out) override;
     int idCount() const override;
+    std::string markerSet() const override;
+    void checkBoard(const BoardDefinition& board) const override;
 
 private:
     AprilTagOptions m_options;

@@ -5,8 +5,12 @@
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <thirdeye/config/Binder.hpp>
+#include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
+#include <thirdeye/markers/Board.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
+#include <thirdeye/tracking/DetectorRegistry.hpp>
 
 namespace te {
 
@@ -289,6 +293,104 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
                 m_corners[i][static_cast<std::size_t>(k)] + offset + cv::Point2f(shift, shift);
         out.push_back(d);
     }
+}
+
+void ArucoBackend::checkBoard(const BoardDefinition& board) const {
+    if (arucoDictionaryId(board.dictionary) != arucoDictionaryId(m_options.dictionary))
+        throw Error("tracker.board.dictionary (" + board.dictionary +
+                    ") differs from tracker.aruco.dictionary (" + m_options.dictionary +
+                    "): the tracker detects one dictionary; set both to the same name");
+}
+
+namespace {
+
+// Data bits along one side of a dictionary's markers (4 for DICT_4X4_50, ...).
+int markerBits(const std::string& dictionary) {
+    try {
+        return arucoDictionary(dictionary)->markerSize;
+    } catch (const Error& e) {
+        throw Error(std::string("tracker.aruco.dictionary: ") + e.what());
+    }
+}
+
+void describeAruco(Binder& tracker, TrackerOptions& o) {
+    ArucoOptions& a = o.aruco;
+    auto ar = tracker.group("aruco", "OpenCV ArUco backend (cv::aruco::DetectorParameters)");
+    ar.field("dictionary", &a.dictionary, "Marker dictionary").oneOf(arucoDictionaryNames());
+    ar.field("cornerrefinement", &a.cornerRefinement,
+             "Corner refinement: edges (ThirdEye: border edge lines at full resolution), subpix "
+             "(cornerSubPix), contour, apriltag (OpenCV's; with fast = true only edges and "
+             "subpix), none");
+    ar.field("cornerrefinementwinsize", &a.cornerRefinementWinSize,
+             "Half window of the corner refinement")
+        .range(1, 50)
+        .unit("px");
+    ar.field("fast", &a.fast,
+             "ArUco3 mode: search candidates in a downscaled image, refine at full resolution");
+    ar.field("minsidelengthcanonical", &a.minSideLengthCanonical,
+             "ArUco3: side of the smallest marker in the downscaled search image (tau_c), at "
+             "most the smallest wanted marker's side")
+        .range(8, 256)
+        .unit("px");
+    ar.field("minmarkersize", &a.minMarkerSize,
+             "ArUco3: smallest marker side to find / larger image side; sets the downscaling "
+             "(0.025: 48 px at 1920x1080, 16 px at 640x480)")
+        .range(0, 1);
+    ar.field("minmarkerlengthratio", &a.minMarkerLengthRatio,
+             "ArUco3: OpenCV's minMarkerLengthRatioOriginalImg (tau_i) as is, overriding "
+             "minmarkersize; -1: derived from minmarkersize")
+        .range(-1, 1);
+    ar.field("adaptivethreshconstant", &a.adaptiveThreshConstant,
+             "Constant subtracted from the local mean when binarising")
+        .range(0, 255)
+        .unit("grey levels");
+    ar.field("adaptivethreshwinsizemin", &a.adaptiveThreshWinSizeMin,
+             "Smallest adaptive threshold window; 0 = auto (fast: one 7 px window; else 3)")
+        .range(0, 255)
+        .unit("px");
+    ar.field("adaptivethreshwinsizemax", &a.adaptiveThreshWinSizeMax,
+             "Largest adaptive threshold window; 0 = auto (fast: 7; else 23)")
+        .range(0, 255)
+        .unit("px");
+    ar.field("adaptivethreshwinsizestep", &a.adaptiveThreshWinSizeStep,
+             "Step between threshold windows (one binarisation per window); 0 = auto (10)")
+        .range(0, 255)
+        .unit("px");
+    ar.field("minmarkerperimeterrate", &a.minMarkerPerimeterRate,
+             "Smallest marker perimeter / larger image side")
+        .range(0, 4);
+    ar.field("errorcorrectionrate", &a.errorCorrectionRate,
+             "Share of the dictionary's error-correction capability used")
+        .range(0, 1);
+    ar.field("detectinverted", &a.detectInverted, "Also find inverted (white on black) markers");
+
+    if (!tracker.reading())
+        return;
+    if (a.adaptiveThreshWinSizeMin > 0 && a.adaptiveThreshWinSizeMax > 0 &&
+        a.adaptiveThreshWinSizeMax < a.adaptiveThreshWinSizeMin)
+        throw Error("tracker.aruco.adaptivethreshwinsizemax (" +
+                    std::to_string(a.adaptiveThreshWinSizeMax) +
+                    ") must be >= tracker.aruco.adaptivethreshwinsizemin (" +
+                    std::to_string(a.adaptiveThreshWinSizeMin) + ")");
+    // borderwidth = b / (n + 2b) for b border bits around n data bits.
+    const int n = markerBits(a.dictionary);
+    const double bw = o.borderWidth;
+    a.borderBits = std::max(1, static_cast<int>(std::lround(bw * n / (1.0 - 2.0 * bw))));
+    if (o.backend == "aruco" && o.threshold >= 0)
+        logWarning("tracker.threshold = " + std::to_string(o.threshold) +
+                   " has no effect: ARToolKitPlus's fixed threshold has no counterpart in the "
+                   "aruco backend, which binarises adaptively (tune "
+                   "tracker.aruco.adaptivethreshconstant)");
+}
+
+} // namespace
+
+DetectorBackend arucoDetectorBackend() {
+    return {.name = "aruco",
+            .describe = describeAruco,
+            .create = [](const TrackerOptions& o) -> std::unique_ptr<MarkerDetector> {
+                return std::make_unique<ArucoBackend>(o.aruco);
+            }};
 }
 
 } // namespace te

@@ -2,7 +2,7 @@
 // configured from ArucoOptions (dictionary, corner refinement, ArUco3 mode).
 #pragma once
 
-#include "MarkerDetector.hpp"
+#include <thirdeye/tracking/MarkerDetector.hpp>
 
 #include <opencv2/aruco.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
@@ -35,6 +35,8 @@ public:
     void detect(const cv::Mat& gray, double minSidePx, cv::Point2f offset,
                 std::vector<Detection>& out) override;
     int idCount() const override { return m_dictionary->bytesList.rows; }
+    std::string markerSet() const override { return m_options.dictionary; }
+    void checkBoard(const BoardDefinition& board) const override;
     void setCamera(const cv::Matx33d& K, const cv::Mat& distortion) override {
         m_camera.K = K;
         m_camera.D = distortion.clone();

@@ -1,8 +1,5 @@
 #include "MarkerTracker.hpp"
 
-#include "AprilTagBackend.hpp"
-#include "ArucoBackend.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,7 +8,7 @@
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
-#include <thirdeye/markers/MarkerFamily.hpp>
+#include <thirdeye/tracking/DetectorRegistry.hpp>
 #include <thirdeye/tracking/Pose.hpp>
 
 namespace te {
@@ -44,29 +41,7 @@ MarkerTracker::MarkerTracker(const TrackerOptions& options, CameraModel camera,
         throw Error("tracker.patternwidth: must be > 0 (the side of a marker's black square)");
     if (options.board.type != BoardType::None) {
         const BoardDefinition& b = options.board;
-        if (options.backend == TrackerBackend::Aruco) {
-            if (arucoDictionaryId(b.dictionary) != arucoDictionaryId(options.aruco.dictionary))
-                throw Error("tracker.board.dictionary (" + b.dictionary +
-                            ") differs from tracker.aruco.dictionary (" + options.aruco.dictionary +
-                            "): the tracker detects one dictionary; set both to the same name");
-        } else {
-            // The board's DICT_APRILTAG_* dictionary must match the family.
-            const std::string want =
-                MarkerFamily::byName(options.apriltag.family).openCvDictionary();
-            if (want.empty()) {
-                std::string usable;
-                for (const auto& n : MarkerFamily::detectableAprilTagNames())
-                    if (!MarkerFamily::byName(n).openCvDictionary().empty())
-                        usable += (usable.empty() ? "" : ", ") + n;
-                throw Error("tracker.board: boards are not available with AprilTag family " +
-                            options.apriltag.family +
-                            " (no OpenCV dictionary); use one of: " + usable);
-            }
-            if (arucoDictionaryId(b.dictionary) != arucoDictionaryId(want))
-                throw Error("tracker.board.dictionary (" + b.dictionary +
-                            ") does not match tracker.apriltag.family (" + options.apriltag.family +
-                            "): set it to " + want);
-        }
+        m_detector->checkBoard(b);
         m_board = makeBoard(b, "tracker.board");
         // cv::aruco::Board has no virtual functions in OpenCV 4.6: no dynamic_cast;
         // makeBoard made a CharucoBoard for this type.
@@ -81,8 +56,7 @@ MarkerTracker::MarkerTracker(const TrackerOptions& options, CameraModel camera,
     for (int id : options.ids)
         if (id < 0 || id >= m_detector->idCount())
             throw Error("tracker.ids: id " + std::to_string(id) + " does not exist in " +
-                        (options.backend == TrackerBackend::Aruco ? options.aruco.dictionary
-                                                                  : options.apriltag.family) +
+                        m_detector->markerSet() +
                         " (ids 0.." + std::to_string(m_detector->idCount() - 1) + ")");
     // A model without a size (a calibration file without image_width/height)
     // gets one from the first frame.
@@ -325,11 +299,14 @@ void MarkerTracker::finishMarker(MarkerInfo& m, double time) {
 }
 
 std::unique_ptr<Tracker> makeTracker(const TrackerOptions& options, CameraModel camera) {
-    std::unique_ptr<MarkerDetector> detector;
-    if (options.backend == TrackerBackend::Aruco)
-        detector = std::make_unique<ArucoBackend>(options.aruco);
-    else
-        detector = std::make_unique<AprilTagBackend>(options.apriltag);
+    return makeTracker(options, std::move(camera),
+                       findDetectorBackend(options.backend).create(options));
+}
+
+std::unique_ptr<Tracker> makeTracker(const TrackerOptions& options, CameraModel camera,
+                                     std::unique_ptr<MarkerDetector> detector) {
+    if (!detector)
+        throw Error("makeTracker: no detector");
     return std::make_unique<MarkerTracker>(options, std::move(camera), std::move(detector));
 }
 

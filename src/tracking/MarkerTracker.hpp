@@ -5,7 +5,7 @@
 // from makeTracker().
 #pragma once
 
-#include "MarkerDetector.hpp"
+#include <thirdeye/tracking/MarkerDetector.hpp>
 
 #include <memory>
 #include <opencv2/aruco.hpp>

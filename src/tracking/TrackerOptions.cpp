@@ -4,49 +4,19 @@
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
+#include <thirdeye/tracking/DetectorRegistry.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
 
 namespace te {
 
 namespace {
 
-// Data bits along one side of a dictionary's markers (4 for DICT_4X4_50, ...).
-int markerBits(const std::string& dictionary) {
-    try {
-        return arucoDictionary(dictionary)->markerSize;
-    } catch (const Error& e) {
-        throw Error(std::string("tracker.aruco.dictionary: ") + e.what());
-    }
-}
-
-// What the reader checks and derives after the fields are read.
-void finishReading(TrackerOptions& o) {
+// What the reader checks after the fields are read (the backends check
+// their own keys in their describe()).
+void finishReading(const TrackerOptions& o) {
     if (!(o.farPlane > o.nearPlane))
         throw Error("tracker.far (" + std::to_string(o.farPlane) +
                     ") must be greater than tracker.near (" + std::to_string(o.nearPlane) + ")");
-    ArucoOptions& a = o.aruco;
-    if (a.adaptiveThreshWinSizeMin > 0 && a.adaptiveThreshWinSizeMax > 0 &&
-        a.adaptiveThreshWinSizeMax < a.adaptiveThreshWinSizeMin)
-        throw Error("tracker.aruco.adaptivethreshwinsizemax (" +
-                    std::to_string(a.adaptiveThreshWinSizeMax) +
-                    ") must be >= tracker.aruco.adaptivethreshwinsizemin (" +
-                    std::to_string(a.adaptiveThreshWinSizeMin) + ")");
-    // borderwidth = b / (n + 2b) for b border bits around n data bits.
-    {
-        const int n = markerBits(a.dictionary);
-        const double bw = o.borderWidth;
-        a.borderBits = std::max(1, static_cast<int>(std::lround(bw * n / (1.0 - 2.0 * bw))));
-    }
-    if (o.threshold >= 0)
-        logWarning("tracker.threshold = " + std::to_string(o.threshold) +
-                   " has no effect: ARToolKitPlus's fixed threshold has no counterpart in the " +
-                   toString(o.backend) + " backend, which binarises adaptively" +
-                   (o.backend == TrackerBackend::Aruco
-                        ? std::string(" (tune tracker.aruco.adaptivethreshconstant)")
-                        : std::string(" (tune tracker.apriltag.quadsigma)")));
-    if (o.backend == TrackerBackend::AprilTag && std::abs(o.borderWidth - 0.125) > 1e-9)
-        logWarning("tracker.borderwidth has no effect with the apriltag backend: each family has "
-                   "its own border");
 }
 
 } // namespace
@@ -54,7 +24,8 @@ void finishReading(TrackerOptions& o) {
 void describe(Binder& b, TrackerOptions& o) {
     auto t = b.group("tracker", "Marker tracker: detector backend, camera model, pose, board, "
                                 "filter and video fast path (docs/tracking.md)");
-    t.field("backend", &o.backend, "Detector: OpenCV ArUco or AprilTag 3");
+    t.field("backend", &o.backend, "Detector: OpenCV ArUco or AprilTag 3")
+        .oneOf(detectorBackendNames());
     t.field("calibrationfile", &o.calibrationFile,
             "OpenCV calibration file (XML/YAML: camera_matrix, distortion_coefficients, "
             "image_width, image_height); empty: a generic camera from tracker.fov, with a "
@@ -82,75 +53,11 @@ void describe(Binder& b, TrackerOptions& o) {
         .range(0.01, 0.45);
     t.field("ids", &o.ids, "Report only these marker ids (empty: all)");
 
-    ArucoOptions& a = o.aruco;
-    auto ar = t.group("aruco", "OpenCV ArUco backend (cv::aruco::DetectorParameters)");
-    ar.field("dictionary", &a.dictionary, "Marker dictionary").oneOf(arucoDictionaryNames());
-    ar.field("cornerrefinement", &a.cornerRefinement,
-             "Corner refinement: edges (ThirdEye: border edge lines at full resolution), subpix "
-             "(cornerSubPix), contour, apriltag (OpenCV's; with fast = true only edges and "
-             "subpix), none");
-    ar.field("cornerrefinementwinsize", &a.cornerRefinementWinSize,
-             "Half window of the corner refinement")
-        .range(1, 50)
-        .unit("px");
-    ar.field("fast", &a.fast,
-             "ArUco3 mode: search candidates in a downscaled image, refine at full resolution");
-    ar.field("minsidelengthcanonical", &a.minSideLengthCanonical,
-             "ArUco3: side of the smallest marker in the downscaled search image (tau_c), at "
-             "most the smallest wanted marker's side")
-        .range(8, 256)
-        .unit("px");
-    ar.field("minmarkersize", &a.minMarkerSize,
-             "ArUco3: smallest marker side to find / larger image side; sets the downscaling "
-             "(0.025: 48 px at 1920x1080, 16 px at 640x480)")
-        .range(0, 1);
-    ar.field("minmarkerlengthratio", &a.minMarkerLengthRatio,
-             "ArUco3: OpenCV's minMarkerLengthRatioOriginalImg (tau_i) as is, overriding "
-             "minmarkersize; -1: derived from minmarkersize")
-        .range(-1, 1);
-    ar.field("adaptivethreshconstant", &a.adaptiveThreshConstant,
-             "Constant subtracted from the local mean when binarising")
-        .range(0, 255)
-        .unit("grey levels");
-    ar.field("adaptivethreshwinsizemin", &a.adaptiveThreshWinSizeMin,
-             "Smallest adaptive threshold window; 0 = auto (fast: one 7 px window; else 3)")
-        .range(0, 255)
-        .unit("px");
-    ar.field("adaptivethreshwinsizemax", &a.adaptiveThreshWinSizeMax,
-             "Largest adaptive threshold window; 0 = auto (fast: 7; else 23)")
-        .range(0, 255)
-        .unit("px");
-    ar.field("adaptivethreshwinsizestep", &a.adaptiveThreshWinSizeStep,
-             "Step between threshold windows (one binarisation per window); 0 = auto (10)")
-        .range(0, 255)
-        .unit("px");
-    ar.field("minmarkerperimeterrate", &a.minMarkerPerimeterRate,
-             "Smallest marker perimeter / larger image side")
-        .range(0, 4);
-    ar.field("errorcorrectionrate", &a.errorCorrectionRate,
-             "Share of the dictionary's error-correction capability used")
-        .range(0, 1);
-    ar.field("detectinverted", &a.detectInverted, "Also find inverted (white on black) markers");
-
-    AprilTagOptions& at = o.apriltag;
-    auto ap = t.group("apriltag", "AprilTag 3 backend (apriltag_detector_t)");
-    ap.field("family", &at.family, "Tag family").oneOf(aprilTagFamilyNames());
-    ap.field("quaddecimate", &at.quadDecimate,
-             "Find quads at 1/n resolution (faster, slightly less accurate); decoding stays at "
-             "full resolution")
-        .range(1, 8);
-    ap.field("quadsigma", &at.quadSigma, "Gaussian blur before segmentation; noisy images like 0.8")
-        .range(0, 10)
-        .unit("px");
-    ap.field("threads", &at.threads, "Worker threads").range(1, 64);
-    ap.field("refineedges", &at.refineEdges,
-             "Snap quad edges to strong image gradients (recommended with decimation)");
-    ap.field("decodesharpening", &at.decodeSharpening,
-             "Sharpening of the decoded image; helps small tags")
-        .range(0, 10);
-    ap.field("maxhamming", &at.maxHamming,
-             "Bit errors corrected when decoding (more finds damaged tags, and more false ids)")
-        .range(0, 3);
+    // Each backend's own group (tracker.aruco, tracker.apriltag, ...), in
+    // the registry's order.
+    for (const DetectorBackend& backend : detectorBackends())
+        if (backend.describe)
+            backend.describe(t, o);
 
     auto pose = t.group("pose", "Pose estimation (IPPE, both solutions)");
     pose.field("ambiguityratio", &o.pose.ambiguityRatio,

@@ -6,11 +6,12 @@
 // and the shadow turns with the estimated direction. The numbers and an
 // arrow towards the estimated light are drawn on the image.
 #include "Demos.hpp"
-#include "shadow/EffectsDemo.hpp"
 
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <thirdeye/app/Overlay.hpp>
+#include <thirdeye/config/Binder.hpp>
+#include <thirdeye/scene/EffectsScene.hpp>
 
 namespace te::demos {
 
@@ -29,51 +30,24 @@ void describe(Binder& b, LightDemoOptions& o) {
 class LightDemo : public App {
 protected:
     void declareParameters(Schema& s) override {
-        fx::declareSceneParameters(s, "sphere", 0.05);
+        EffectsScene::declareParameters(s, "sphere", 0.05);
         declareOptions<LightDemoOptions>(s);
     }
 
     void initialize() override {
-        m_options = effectsOptions(config());
-        m_object.load(config());
-        m_anchor.configure(config(), camera(), frame().size);
-        m_scene = std::make_unique<fx::ShadowedScene>(
-            m_options.shadow, ShaderLoadOptions{.directory = renderOptions().shaderDirectory});
-        m_light.setOptions(m_options.light);
-        const CameraModel cam = camera().scaledTo(frame().size);
-        m_light.setCamera(cam.intrinsics().K, frame().size);
-        m_camera = cam;
+        m_scene.initialize({.effect = EffectsScene::Effect::Shadow,
+                            .estimate = EffectsScene::Estimate::Always, // the read-out shows it
+                            .liveGroups = {"light", "shadow"}});
         m_readout = readOptions<LightDemoOptions>(config()).readout;
-        m_lightStage = stats().stage("light");
-        m_shadowStage = stats().stage("shadow");
-        m_panel.create(schema(), config(), context().isWindow(), {"light", "shadow"});
     }
 
     void render(double elapsed) override {
-        if (const ParameterList* tuned = m_panel.changed()) {
-            m_options = effectsOptions(*tuned);
-            m_scene->setOptions(m_options.shadow);
-            m_light.setOptions(m_options.light);
-        }
-        {
-            ScopedTimer t(stats(), m_lightStage);
-            m_light.update(frame());
-        }
-        const LightEstimate& e = m_light.estimate();
-        glm::mat4 view;
-        const bool anchored = m_anchor.update(markers(), boardPose(), view, m_placements);
+        m_scene.update();
         if (m_readout)
-            drawReadout(e, anchored ? &view : nullptr);
+            drawReadout(m_scene.lightEstimate(), m_scene.view() ? &*m_scene.view() : nullptr);
         drawBackground();
-        const glm::mat4 turn = m_object.turn(elapsed);
-        if (anchored) {
-            ScopedTimer t(stats(), m_shadowStage);
-            m_scene->draw(m_object, m_placements, turn, projection(), view, m_options.light, e,
-                          m_anchor);
-            if (options().finishStages)
-                gl::finish(); // the GPU's part counts in this stage (app.finishstages)
-        }
-        m_panel.draw(targetSize(), context().framebufferSize(), stats(), fps());
+        m_scene.draw(elapsed);
+        m_scene.drawPanel();
     }
 
     void drawReadout(const LightEstimate& e, const glm::mat4* view) {
@@ -94,29 +68,19 @@ protected:
         // An arrow from the anchor's origin towards the light used (world).
         auto toImage = [&](const glm::vec3& w) {
             const glm::vec4 c = *view * glm::vec4(w, 1.0f);
-            return m_camera.project({c.x, -c.y, -c.z});
+            return m_scene.camera().project({c.x, -c.y, -c.z});
         };
-        const glm::vec3 d = m_scene->lightDirection();
-        const float length = 1.5f * m_object.bounds.size().z + 0.02f;
+        const glm::vec3 d = m_scene.lightDirection();
+        const float length = 1.5f * m_scene.object().bounds.size().z + 0.02f;
         const cv::Point2d a = toImage(glm::vec3(0)), b = toImage(d * length);
         o.line(cv::Point2f(a), cv::Point2f(b), {0, 220, 255}, std::max(2, style.thickness + 1));
         cv::circle(o.image(), cv::Point2f(b), static_cast<int>(6 * scale + 2), {0, 220, 255},
                    cv::FILLED);
     }
 
-    TE_EFFECTS_DEMO_PANEL_EVENTS(m_panel)
-
 private:
-    EffectsOptions m_options;
-    fx::SceneObject m_object;
-    fx::Anchor m_anchor;
-    fx::PanelHost m_panel;
-    std::unique_ptr<fx::ShadowedScene> m_scene;
-    LightEstimator m_light;
-    CameraModel m_camera;
+    EffectsScene m_scene{*this};
     bool m_readout = true;
-    std::vector<glm::mat4> m_placements;
-    Stats::StageId m_lightStage{}, m_shadowStage{};
 };
 
 } // namespace

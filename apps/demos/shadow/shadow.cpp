@@ -4,7 +4,8 @@
 // estimated from the image (shadow.light.followestimate), and its intensity
 // the image's brightness (light.*). In a window, Tab shows the tuning panel.
 #include "Demos.hpp"
-#include "shadow/EffectsDemo.hpp"
+
+#include <thirdeye/scene/EffectsScene.hpp>
 
 namespace te::demos {
 
@@ -12,57 +13,24 @@ namespace {
 
 class ShadowDemo : public App {
 protected:
-    void declareParameters(Schema& s) override { fx::declareSceneParameters(s, "torus", 0.05); }
+    void declareParameters(Schema& s) override {
+        EffectsScene::declareParameters(s, "torus", 0.05);
+    }
 
     void initialize() override {
-        m_options = effectsOptions(config());
-        m_object.load(config());
-        m_anchor.configure(config(), camera(), frame().size);
-        m_scene = std::make_unique<fx::ShadowedScene>(
-            m_options.shadow, ShaderLoadOptions{.directory = renderOptions().shaderDirectory});
-        m_light.setOptions(m_options.light);
-        const CameraModel cam = camera().scaledTo(frame().size);
-        m_light.setCamera(cam.intrinsics().K, frame().size);
-        m_shadowStage = stats().stage("shadow");
-        m_lightStage = stats().stage("light");
-        m_panel.create(schema(), config(), context().isWindow(), {"shadow", "light", "scene.spin"});
+        m_scene.initialize({.effect = EffectsScene::Effect::Shadow,
+                            .liveGroups = {"shadow", "light", "scene.spin"}});
     }
 
     void render(double elapsed) override {
-        if (const ParameterList* tuned = m_panel.changed()) {
-            m_options = effectsOptions(*tuned);
-            m_scene->setOptions(m_options.shadow);
-            m_light.setOptions(m_options.light);
-            m_object.spin = glm::radians(tuned->get<float>("scene.spin"));
-        }
-        if (m_options.light.enabled) {
-            ScopedTimer t(stats(), m_lightStage);
-            m_light.update(frame()); // the Y plane straight from YUV frames
-        }
+        m_scene.update(); // panel edits, the light from the image, the anchor
         drawBackground();
-        const glm::mat4 turn = m_object.turn(elapsed);
-        glm::mat4 view;
-        if (m_anchor.update(markers(), boardPose(), view, m_placements)) {
-            ScopedTimer t(stats(), m_shadowStage);
-            m_scene->draw(m_object, m_placements, turn, projection(), view, m_options.light,
-                          m_light.estimate(), m_anchor);
-            if (options().finishStages)
-                gl::finish(); // the GPU's part counts in this stage (app.finishstages)
-        }
-        m_panel.draw(targetSize(), context().framebufferSize(), stats(), fps());
+        m_scene.draw(elapsed);
+        m_scene.drawPanel();
     }
 
-    TE_EFFECTS_DEMO_PANEL_EVENTS(m_panel)
-
 private:
-    EffectsOptions m_options;
-    fx::SceneObject m_object;
-    fx::Anchor m_anchor;
-    fx::PanelHost m_panel;
-    std::unique_ptr<fx::ShadowedScene> m_scene;
-    LightEstimator m_light;
-    std::vector<glm::mat4> m_placements;
-    Stats::StageId m_shadowStage{}, m_lightStage{};
+    EffectsScene m_scene{*this};
 };
 
 } // namespace

@@ -69,6 +69,10 @@ public:
     void setArguments(AppArguments args);
     void addConfigFile(const std::filesystem::path& file);
     void addOverride(const std::string& assignment);
+    /// Window input goes to `handler` first (in the order added), to the
+    /// app's onKey()/onMouse...() only when no handler used it. The handler
+    /// must live as long as the app runs (a member of the demo).
+    void addInputHandler(InputHandler& handler);
     /// Polled every step: when it becomes true the run ends cleanly (Ctrl-C).
     void setStopFlag(const std::atomic<bool>* flag);
 
@@ -101,23 +105,8 @@ public:
     /// The last rendered frame as BGR (read back from the render target).
     const cv::Mat& lastOutput();
 
-protected:
-    /// Adds the demo's own parameters (called before the configuration is read).
-    virtual void declareParameters(Schema& /*schema*/) {}
-    /// Called once every component exists, before the first frame.
-    virtual void initialize() {}
-    /// Draws one frame; `elapsed` is the seconds since the previous frame.
-    virtual void render(double elapsed) = 0;
-    /// Called at the end of the run, with the GL context still current.
-    virtual void shutdown() {}
-
-    virtual void onKey(Key key, KeyAction action, int mods);
-    virtual void onMouseButton(MouseButton /*button*/, bool /*pressed*/, double /*x*/,
-                               double /*y*/) {}
-    virtual void onMouseMove(double /*x*/, double /*y*/) {}
-    virtual void onScroll(double /*dx*/, double /*dy*/) {}
-
-    // ---- what render() works with -----------------------------------------------------------
+    // ---- what render() works with (public, so that parts a demo is
+    // composed of, such as te::EffectsScene, can use them too) ------------
     /// The current frame, as the source delivered it.
     const Frame& frame() const;
     /// The current frame as BGR, to draw on (converted and copied on first
@@ -159,6 +148,22 @@ protected:
     cv::Size targetSize() const;
     /// Where the image lies in the target: draw 3D content in this viewport.
     Viewport imageViewport() const;
+
+protected:
+    /// Adds the demo's own parameters (called before the configuration is read).
+    virtual void declareParameters(Schema& /*schema*/) {}
+    /// Called once every component exists, before the first frame.
+    virtual void initialize() {}
+    /// Draws one frame; `elapsed` is the seconds since the previous frame.
+    virtual void render(double elapsed) = 0;
+    /// Called at the end of the run, with the GL context still current.
+    virtual void shutdown() {}
+
+    virtual void onKey(Key key, KeyAction action, int mods);
+    virtual void onMouseButton(MouseButton /*button*/, bool /*pressed*/, double /*x*/,
+                               double /*y*/) {}
+    virtual void onMouseMove(double /*x*/, double /*y*/) {}
+    virtual void onScroll(double /*dx*/, double /*dy*/) {}
 
 private:
     void configure();

@@ -54,4 +54,16 @@ struct EventCallbacks {
     std::function<void(int width, int height)> resize{};
 };
 
+/// Something drawn over the image that takes window input before the
+/// application does (a panel under the mouse, a text field being typed in):
+/// each returns true when it used the event. te::App::addInputHandler().
+class InputHandler {
+public:
+    virtual ~InputHandler() = default;
+    virtual bool key(Key /*key*/, KeyAction /*action*/, int /*mods*/) { return false; }
+    virtual bool mouseButton(MouseButton /*button*/, bool /*pressed*/) { return false; }
+    virtual bool mouseMove(double /*x*/, double /*y*/) { return false; }
+    virtual bool scroll(double /*dx*/, double /*dy*/) { return false; }
+};
+
 } // namespace te

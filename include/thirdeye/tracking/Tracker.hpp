@@ -1,6 +1,7 @@
 // Tracker: finds fiducial markers in a frame and estimates their 6-DoF poses
-// (thesis §5.1.3, ARTPTracker's successor). One interface, two detector
-// backends (OpenCV ArUco, AprilTag 3) chosen by tracker.backend; poses by
+// (thesis §5.1.3, ARTPTracker's successor). One interface, detector
+// backends chosen by tracker.backend (OpenCV ArUco, AprilTag 3, or one of
+// your own: DetectorRegistry.hpp, MarkerDetector.hpp); poses by
 // IPPE with both solutions kept and disambiguated over time; an optional
 // board pose; an optional pose filter and video fast path.
 //
@@ -21,6 +22,7 @@
 #include <memory>
 #include <thirdeye/input/Frame.hpp>
 #include <thirdeye/tracking/CameraModel.hpp>
+#include <thirdeye/tracking/MarkerDetector.hpp>
 #include <thirdeye/tracking/MarkerInfo.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
 #include <vector>
@@ -52,5 +54,9 @@ public:
 /// `camera`; throws te::Error for options that cannot work (unknown
 /// dictionary or family, a board that does not fit the dictionary, ...).
 std::unique_ptr<Tracker> makeTracker(const TrackerOptions& options, CameraModel camera);
+/// The same around a detector of your own (options.backend is not used):
+/// poses, boards, the filter and the fast path as for the built-in ones.
+std::unique_ptr<Tracker> makeTracker(const TrackerOptions& options, CameraModel camera,
+                                     std::unique_ptr<MarkerDetector> detector);
 
 } // namespace te

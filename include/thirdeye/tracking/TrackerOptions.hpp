@@ -14,6 +14,8 @@
 // to in each backend.
 #pragma once
 
+#include <any>
+#include <map>
 #include <string>
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/config/Schema.hpp>
@@ -25,18 +27,11 @@
 
 namespace te {
 
-enum class TrackerBackend { Aruco, AprilTag };
 /// Corner refinement of the aruco backend: OpenCV's four methods, and
 /// ThirdEye's `Edges` (lines fitted to the black border's outer edges at
 /// full resolution, intersected; the default).
 enum class CornerRefinement { None, Subpix, Contour, AprilTag, Edges };
 
-template <>
-struct EnumNames<TrackerBackend> {
-    static constexpr const char* kind = "tracker backend";
-    static constexpr EnumName<TrackerBackend> table[] = {{TrackerBackend::Aruco, "aruco"},
-                                                         {TrackerBackend::AprilTag, "apriltag"}};
-};
 template <>
 struct EnumNames<CornerRefinement> {
     static constexpr const char* kind = "corner refinement";
@@ -112,7 +107,8 @@ struct VideoOptions {
 };
 
 struct TrackerOptions {
-    TrackerBackend backend = TrackerBackend::Aruco;
+    /// A te::detectorBackends() name: "aruco", "apriltag", or a registered one.
+    std::string backend = "aruco";
     std::string calibrationFile; // empty: generic camera from `fov`, with a warning
     double fov = 60.0;           // deg, horizontal, for the generic camera
     double nearPlane = 0.01;     // projection near plane, patternwidth units
@@ -127,7 +123,26 @@ struct TrackerOptions {
     PoseFilterOptions filter;
     VideoOptions video;
     BoardDefinition board;
+    /// The options of backends without a member above, by backend name;
+    /// reach them through backendOptions<T>(options, name).
+    std::map<std::string, std::any> backendExtras;
 };
+
+/// The options struct T of the registered backend `name` (DetectorRegistry.hpp):
+/// created with T's defaults on first use, then the one its describe() fills.
+template <class T>
+T& backendOptions(TrackerOptions& options, const std::string& name) {
+    std::any& slot = options.backendExtras[name];
+    if (!slot.has_value())
+        slot = T{};
+    return std::any_cast<T&>(slot);
+}
+/// The same, read-only: T's defaults when describe() never ran for `name`.
+template <class T>
+T backendOptions(const TrackerOptions& options, const std::string& name) {
+    const auto it = options.backendExtras.find(name);
+    return it == options.backendExtras.end() ? T{} : std::any_cast<const T&>(it->second);
+}
 
 class Binder;
 /// Declares or reads the whole `tracker` group (and tracker.board, see

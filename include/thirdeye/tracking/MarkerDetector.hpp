@@ -1,6 +1,19 @@
 // MarkerDetector: the backend interface behind the tracker — finds marker
 // ids and their four image corners in a grey image, nothing else (poses,
-// time and boards are the tracker's business). Private to src/tracking.
+// time, filters and boards are the tracker's business, so a new backend
+// gets all of them for free). ThirdEye's backends (aruco, apriltag) and your
+// own implement it; docs/writing-a-tracker.md walks through one.
+//
+//   class MyDetector : public te::MarkerDetector {
+//       void detect(const cv::Mat& gray, double, cv::Point2f offset,
+//                   std::vector<te::Detection>& out) override { ... out.push_back(d); }
+//       int idCount() const override { return 250; }
+//       std::string markerSet() const override { return "DICT_6X6_250"; }
+//   };
+//   auto tracker = te::makeTracker(options, camera, std::make_unique<MyDetector>());
+//
+// A detector is used by one tracker on one thread; it may keep buffers from
+// frame to frame.
 #pragma once
 
 #include <array>
@@ -9,6 +22,8 @@
 #include <vector>
 
 namespace te {
+
+struct BoardDefinition;
 
 struct Detection {
     int id = -1;
@@ -29,9 +44,16 @@ public:
                         std::vector<Detection>& out) = 0;
     /// Number of ids the backend can report (dictionary / family size).
     virtual int idCount() const = 0;
+    /// The name of the marker set it reports ids of, for messages
+    /// ("DICT_6X6_250", "tag36h11").
+    virtual std::string markerSet() const = 0;
     /// The camera of the frames that follow (intrinsics and distortion at
     /// their size), for backends whose refinement uses it.
     virtual void setCamera(const cv::Matx33d& /*K*/, const cv::Mat& /*distortion*/) {}
+    /// Throws te::Error, naming the keys, when `board` (tracker.board) cannot
+    /// be made of the markers this detector reports. The default accepts no
+    /// board: a board needs ids of a known OpenCV dictionary.
+    virtual void checkBoard(const BoardDefinition& board) const;
 };
 
 } // namespace te
