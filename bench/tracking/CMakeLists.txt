@@ -4,8 +4,21 @@ te_add_executable(bench_tracking_accuracy SOURCES AccuracyBench.cpp
   LIBS thirdeye::tracking thirdeye::input)
 
 if(THIRDEYE_BUILD_TESTS)
-  add_test(NAME bench_tracking_speed_quick COMMAND bench_tracking_speed --quick)
-  add_test(NAME bench_tracking_accuracy_quick COMMAND bench_tracking_accuracy --quick)
+  # Each sequence and setting with its figures (tests/bench/expect-figures.sh).
+  add_test(NAME bench_tracking_speed_quick COMMAND ${PROJECT_SOURCE_DIR}/tests/bench/expect-figures.sh
+    "^sweep \\(still images\\): 4 frames" "^orbit \\(video\\): 4 frames" "^sweep, tag36h11 codes: 4 frames"
+    "^OpenCV detectMarkers, default parameters \\(baseline\\) +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+"
+    "^ThirdEye default \\(aruco, .* +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+"
+    "^ThirdEye video fast path \\(default \\+ tracker.video.enabled\\) +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+"
+    "^AprilTag default \\(decimate 2, refine edges\\) +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+"
+    "default still-image setting on the sweep: [0-9]+\\.[0-9]+x cpu" "video fast path on the orbit: [0-9]+\\.[0-9]+x cpu"
+    -- $<TARGET_FILE:bench_tracking_speed> --quick)
+  add_test(NAME bench_tracking_accuracy_quick COMMAND ${PROJECT_SOURCE_DIR}/tests/bench/expect-figures.sh
+    "^aruco default \\(ArUco3, edges\\) +[0-9]+/[0-9]+ +0( +[0-9]+\\.[0-9]+){7}$"
+    "^aruco fast=false, apriltag refinement +[0-9]+/[0-9]+ +0( +[0-9]+\\.[0-9]+){7}$"
+    "^apriltag default \\(decimate 2\\) +[0-9]+/[0-9]+ +0( +[0-9]+\\.[0-9]+){7}$"
+    "^apriltag decimate 4 +[0-9]+/[0-9]+ +0( +[0-9]+\\.[0-9]+){7}$"
+    -- $<TARGET_FILE:bench_tracking_accuracy> --quick)
   set_tests_properties(bench_tracking_speed_quick bench_tracking_accuracy_quick
     PROPERTIES LABELS bench TIMEOUT 300)
 endif()

@@ -57,13 +57,20 @@ private:
     std::vector<Stage> m_stages;
 };
 
-/// Adds the time between construction and destruction to a stage.
+/// The clock ScopedTimer reads by default (std::chrono::steady_clock).
+inline std::chrono::steady_clock::time_point steadyNow() {
+    return std::chrono::steady_clock::now();
+}
+
+/// Adds the time between construction and destruction to a stage. `now`
+/// reads the clock: the steady clock, or a fake one in tests.
 class ScopedTimer {
 public:
-    ScopedTimer(Stats& stats, Stats::StageId id)
-        : m_stats(stats), m_id(id), m_start(std::chrono::steady_clock::now()) {}
+    using Now = std::chrono::steady_clock::time_point (*)();
+    ScopedTimer(Stats& stats, Stats::StageId id, Now now = &steadyNow)
+        : m_stats(stats), m_id(id), m_now(now), m_start(now()) {}
     ~ScopedTimer() {
-        const auto end = std::chrono::steady_clock::now();
+        const auto end = m_now();
         m_stats.add(m_id, std::chrono::duration<double, std::milli>(end - m_start).count());
     }
     ScopedTimer(const ScopedTimer&) = delete;
@@ -72,6 +79,7 @@ public:
 private:
     Stats& m_stats;
     Stats::StageId m_id;
+    Now m_now;
     std::chrono::steady_clock::time_point m_start;
 };
 

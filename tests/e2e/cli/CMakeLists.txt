@@ -11,34 +11,44 @@ function(te_e2e name)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
-te_e2e(run.help $<TARGET_FILE:thirdeye> run --help)
-set_tests_properties(e2e.run.help PROPERTIES
-  PASS_REGULAR_EXPRESSION "--frames.*--headless.*--output")
-te_e2e(info $<TARGET_FILE:thirdeye> info)
-set_tests_properties(e2e.info PROPERTIES PASS_REGULAR_EXPRESSION "renderer: ")
-te_e2e(run.list_demos $<TARGET_FILE:thirdeye> run --list-demos)
-set_tests_properties(e2e.run.list_demos PROPERTIES PASS_REGULAR_EXPRESSION "model.*simple")
+# Reads back what a run wrote (PNGs decode, videos have their frames).
+add_executable(te_check_outputs CheckOutputs.cpp)
+target_link_libraries(te_check_outputs PRIVATE opencv_core opencv_imgproc opencv_imgcodecs
+  opencv_videoio)
+te_set_warnings(te_check_outputs)
+set(_check ${_te}/expect-run.sh)
+set(_checker $<TARGET_FILE:te_check_outputs>)
 
-# The loop, headless: files written, timings printed.
-te_e2e(run.model_headless ${_te}/expect-run.sh ${_out}/model
-  $<TARGET_FILE:thirdeye> run configs/model.plf ${_small} --frames 4
+# Each checks the exit status (0) as well as the text.
+te_e2e(run.help ${_te}/expect-output.sh "--frames.*--headless.*--output"
+  -- $<TARGET_FILE:thirdeye> run --help)
+te_e2e(info ${_te}/expect-output.sh "renderer: "
+  -- $<TARGET_FILE:thirdeye> info)
+te_e2e(run.list_demos ${_te}/expect-output.sh "model.*simple"
+  -- $<TARGET_FILE:thirdeye> run --list-demos)
+
+# The loop, headless: files written and read back, timings printed.
+te_e2e(run.model_headless ${_check} ${_out}/model ${_checker}
+  --size 320x240 --images 1 --video-frames 4
+  -- $<TARGET_FILE:thirdeye> run configs/model.plf ${_small} --frames 4
   --output ${_out}/model/demo.mp4 --set output.still=${_out}/model/demo.png)
 # `make demo`'s script as the README runs it (fewer, smaller frames).
-te_e2e(make_demo_script ${_te}/expect-run.sh ${_out}/demo
-  ${CMAKE_COMMAND} -E env DEMO_FRAMES=3 DEMO_OUT=${_out}/demo --unset=DISPLAY --unset=WAYLAND_DISPLAY
+te_e2e(make_demo_script ${_check} ${_out}/demo ${_checker}
+  --size 320x240 --images 1 --video-frames 3
+  -- ${CMAKE_COMMAND} -E env DEMO_FRAMES=3 DEMO_OUT=${_out}/demo --unset=DISPLAY --unset=WAYLAND_DISPLAY
   ${PROJECT_SOURCE_DIR}/scripts/demo $<TARGET_FILE:thirdeye>
   --set input.size.width=320 --set input.size.height=240)
-te_e2e(run.simple_headless ${_te}/expect-run.sh ${_out}/simple
-  $<TARGET_FILE:thirdeye> run configs/simple.plf ${_small} --frames 2
+te_e2e(run.simple_headless ${_check} ${_out}/simple ${_checker} --size 320x240 --images 2
+  -- $<TARGET_FILE:thirdeye> run configs/simple.plf ${_small} --frames 2
   --output ${_out}/simple/frame_%02d.png)
-te_e2e(run.hello_example ${_te}/expect-run.sh ${_out}/hello
-  $<TARGET_FILE:thirdeye-demo-hello> ${_small} --frames 2 --output ${_out}/hello/hello.png)
+te_e2e(run.hello_example ${_check} ${_out}/hello ${_checker} --size 320x240 --images 1
+  -- $<TARGET_FILE:thirdeye-demo-hello> ${_small} --frames 2 --output ${_out}/hello/hello.png)
 
 # A window under Xvfb, its last frame saved and not blank.
 find_program(TE_XVFB_RUN xvfb-run)
 if(TE_XVFB_RUN)
-  te_e2e(run.window_under_xvfb ${_te}/expect-run.sh ${_out}/window
-    ${TE_XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+  te_e2e(run.window_under_xvfb ${_check} ${_out}/window ${_checker} --images 1
+    -- ${TE_XVFB_RUN} -a -s "-screen 0 1280x1024x24"
     $<TARGET_FILE:thirdeye> run configs/model.plf --set screen.mode=window
     --set input.size.width=320 --set input.size.height=240 --frames 5
     --output ${_out}/window/window.png)

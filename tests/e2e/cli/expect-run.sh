@@ -1,22 +1,22 @@
 #!/usr/bin/env bash
-# expect-run.sh OUTDIR COMMAND...
+# expect-run.sh OUTDIR CHECKER [CHECK-OPTION...] -- COMMAND...
 # Runs COMMAND in a fresh OUTDIR; passes when it exits 0, prints the stage
-# timing table, leaves at least one output file in OUTDIR and no temporary
-# ".partial" file, and its images are not blank (PNG files over 20 kB:
-# a uniform frame compresses to a few kB).
+# timing table, leaves no temporary ".partial" file, and CHECKER
+# (te_check_outputs) reads every file back: PNGs decode at the frame size and
+# are not blank, a video decodes the expected number of frames and matches
+# the still of its last frame (CHECK-OPTIONs: --size WxH --images N
+# --video-frames N).
 set -uo pipefail
-dir=$1; shift
+dir=$1; checker=$2; shift 2
+check=()
+while [[ $# -gt 0 && $1 != "--" ]]; do check+=("$1"); shift; done
+[[ $# -gt 0 ]] && shift
 rm -rf "$dir"; mkdir -p "$dir"
 out=$("$@" 2>&1); rc=$?
 echo "$out"
 [[ $rc -eq 0 ]] || { echo "FAIL: exit status $rc"; exit 1; }
 [[ "$out" == *"tracking"*"render"* ]] || { echo "FAIL: no stage timings printed"; exit 1; }
-files=$(find "$dir" -type f | sort)
-[[ -n "$files" ]] || { echo "FAIL: nothing written to $dir"; exit 1; }
+[[ -n "$(find "$dir" -type f)" ]] || { echo "FAIL: nothing written to $dir"; exit 1; }
 if find "$dir" -name '*.partial*' | grep -q .; then echo "FAIL: a .partial file is left"; exit 1; fi
-for f in $files; do
-  size=$(stat -c %s "$f")
-  echo "wrote $f ($size bytes)"
-  if [[ $f == *.png && $size -lt 20000 ]]; then echo "FAIL: $f looks blank"; exit 1; fi
-done
+"$checker" "$dir" "${check[@]}" || exit 1
 echo "ok"

@@ -1,6 +1,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gmock/gmock.h>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <thirdeye/app/App.hpp>
 #include <thirdeye/core/Error.hpp>
@@ -73,20 +74,38 @@ TEST_F(AppTest, RunsHeadlessWritingVideoImagesAndStillWithTimings) {
     EXPECT_EQ(app.initialized, 1);
     EXPECT_EQ(app.rendered, 5);
     EXPECT_EQ(app.framesRendered(), 5);
+    // Every file reads back: each PNG decodes at the frame size (a truncated
+    // one does not), the last one and the still are the last rendered frame
+    // bit for bit, and the video decodes its five frames.
+    const cv::Mat last = app.lastOutput().clone();
+    ASSERT_EQ(last.size(), cv::Size(320, 240));
+    cv::Mat previous;
     for (int i = 0; i < 5; ++i) {
         char name[32];
         std::snprintf(name, sizeof name, "f_%03d.png", i);
-        EXPECT_TRUE(std::filesystem::exists(m_dir / "seq" / name)) << name;
+        const cv::Mat png = cv::imread((m_dir / "seq" / name).string());
+        ASSERT_EQ(png.size(), cv::Size(320, 240)) << name;
+        if (!previous.empty()) { // "frame <n>" is written on each
+            EXPECT_GT(cv::norm(png, previous, cv::NORM_INF), 0) << name;
+        }
+        previous = png;
     }
-    EXPECT_TRUE(std::filesystem::exists(m_dir / "still.png"));
+    EXPECT_EQ(cv::norm(previous, last, cv::NORM_INF), 0);
+    const cv::Mat still = cv::imread((m_dir / "still.png").string());
+    ASSERT_EQ(still.size(), last.size());
+    EXPECT_EQ(cv::norm(still, last, cv::NORM_INF), 0);
     cv::VideoCapture video((m_dir / "video" / "out.mp4").string());
     ASSERT_TRUE(video.isOpened());
     int frames = 0;
+    cv::Mat lastVideo;
     for (cv::Mat f; video.read(f);) {
         EXPECT_EQ(f.size(), cv::Size(320, 240));
+        lastVideo = f.clone();
         ++frames;
     }
     EXPECT_EQ(frames, 5);
+    ASSERT_FALSE(lastVideo.empty());
+    EXPECT_GT(cv::PSNR(lastVideo, last), 28.0); // the same picture, through a lossy codec
     EXPECT_THAT(partialFiles(), ::testing::IsEmpty());
     // Every stage that ran has one sample per frame.
     for (const auto& s : app.stats().summary()) {
@@ -94,6 +113,26 @@ TEST_F(AppTest, RunsHeadlessWritingVideoImagesAndStillWithTimings) {
             s.name == "readback" || s.name == "output") {
             EXPECT_EQ(s.count, 5u) << s.name;
         }
+    }
+}
+
+TEST_F(AppTest, EachImageOfTheSequenceIsTheFrameRenderedThen) {
+    CountingApp app;
+    small(app);
+    app.addOverride("output.images=" + q(m_dir / "f_%02d.png"));
+    app.setup();
+    std::vector<cv::Mat> rendered;
+    for (int i = 0; i < 3; ++i) {
+        ASSERT_TRUE(app.step());
+        rendered.push_back(app.lastOutput().clone());
+    }
+    app.finish();
+    for (int i = 0; i < 3; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "f_%02d.png", i);
+        const cv::Mat png = cv::imread((m_dir / name).string());
+        ASSERT_EQ(png.size(), rendered[static_cast<std::size_t>(i)].size()) << name;
+        EXPECT_EQ(cv::norm(png, rendered[static_cast<std::size_t>(i)], cv::NORM_INF), 0) << name;
     }
 }
 

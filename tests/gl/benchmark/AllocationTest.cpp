@@ -3,9 +3,11 @@
 // allocations, so with app.pipeline the main thread (ThirdEye's frame loop:
 // conversion, upload, background, shadow and main pass, read-back, stats)
 // is counted apart from the worker (the source and the tracker, whose
-// OpenCV / AprilTag detectors allocate inside and are reported, not
-// asserted). malloc() calls made by C libraries (Mesa, libapriltag) are not
-// operator new and are not counted.
+// OpenCV / AprilTag detectors still allocate inside). Those paths have a
+// per-frame budget, lowered as allocations are removed, and each doubles as
+// a control: it must count more than zero, so a broken counter cannot pass
+// "allocates nothing". malloc() calls made by C libraries (Mesa,
+// libapriltag) are not operator new and are not counted.
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +22,7 @@
 #include <thirdeye/input/InputOptions.hpp>
 #include <thirdeye/tracking/Tracker.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
+#include <thread>
 
 namespace {
 
@@ -168,6 +171,46 @@ Counts count(BenchCase c, bool pipeline, int frames) {
 
 } // namespace
 
+// Allocations per frame the paths that still allocate may make: about 1.5x
+// what they make today (measured figure beside each), so a new allocation
+// per frame fails. Lower them as issue work removes allocations.
+constexpr double kSequentialStreamingBudget = 5000; // measured 3340 per frame
+constexpr double kPipelinedWorkerBudget = 5000;     // measured 3303 per frame
+constexpr double kSyntheticReadBudget = 800;        // measured 521 per frame
+constexpr double kTrackerBudget = 3700;             // measured 2464 per frame
+
+namespace {
+
+long long countFor(int frames, const std::function<void()>& fn) {
+    t_mine = 0;
+    g_counting = true;
+    for (int i = 0; i < frames; ++i)
+        fn();
+    g_counting = false;
+    return t_mine;
+}
+
+} // namespace
+
+TEST(Allocations, TheCounterCountsOnThisThreadAndOnOthers) {
+    // The control behind every "allocates nothing": ThirdEye code known to
+    // allocate (a summary builds a vector and sorts copies of the samples),
+    // compiled in another translation unit so nothing can be elided.
+    Stats stats;
+    const auto id = stats.stage("a stage name longer than any short-string buffer");
+    stats.add(id, 1.0);
+    const long long here = countFor(10, [&] { EXPECT_EQ(stats.summary().size(), 1u); });
+    EXPECT_GE(here, 10 * 3);
+
+    g_all = 0;
+    t_mine = 0;
+    g_counting = true;
+    std::thread worker([&] { EXPECT_EQ(stats.summary().size(), 1u); });
+    worker.join();
+    g_counting = false;
+    EXPECT_GE(g_all.load() - t_mine, 3); // the worker's own, counted apart
+}
+
 TEST(Allocations, StillImageLoopAllocatesNothing) {
     // Background draw, shadow pass, main pass, read-back: ThirdEye's own code.
     const Counts n = count(BenchCase::Still, false, 100);
@@ -184,31 +227,21 @@ TEST(Allocations, PipelinedMainThreadAllocatesNothing) {
                 "(%.1f per frame)\n",
                 worker, static_cast<double>(worker) / 100.0);
     RecordProperty("worker_allocations_per_100_frames", std::to_string(worker));
+    EXPECT_GT(worker, 0); // control: the same harness counts the worker's
+    EXPECT_LE(static_cast<double>(worker) / 100.0, kPipelinedWorkerBudget);
 }
 
-TEST(Allocations, SequentialStreamingReportsTheTotal) {
+TEST(Allocations, SequentialStreamingStaysWithinItsBudget) {
     const Counts n = count(BenchCase::Streaming, false, 100);
     std::printf("sequential streaming loop (input + tracking included): %lld allocations in 100 "
                 "frames (%.1f per frame)\n",
                 n.allThreads, static_cast<double>(n.allThreads) / 100.0);
     RecordProperty("sequential_allocations_per_100_frames", std::to_string(n.allThreads));
-    SUCCEED();
+    EXPECT_GT(n.allThreads, 0); // control: the still loop's 0 is a real zero
+    EXPECT_LE(static_cast<double>(n.allThreads) / 100.0, kSequentialStreamingBudget);
 }
 
-namespace {
-
-long long countFor(int frames, const std::function<void()>& fn) {
-    t_mine = 0;
-    g_counting = true;
-    for (int i = 0; i < frames; ++i)
-        fn();
-    g_counting = false;
-    return t_mine;
-}
-
-} // namespace
-
-TEST(Allocations, ReportsInputAndTrackerApart) {
+TEST(Allocations, InputAndTrackerStayWithinTheirBudgets) {
     // What the worker's count is made of: the synthetic source's read() and
     // the tracker's track(), each counted alone on the same frames.
     Schema schema;
@@ -234,5 +267,7 @@ TEST(Allocations, ReportsInputAndTrackerApart) {
                 static_cast<double>(input) / 100.0, static_cast<double>(tracking) / 100.0);
     RecordProperty("input_allocations_per_100_frames", std::to_string(input));
     RecordProperty("tracker_allocations_per_100_frames", std::to_string(tracking));
-    SUCCEED();
+    EXPECT_LE(static_cast<double>(input) / 100.0, kSyntheticReadBudget);
+    EXPECT_GT(tracking, 0); // control: OpenCV's ArUco detector allocates inside
+    EXPECT_LE(static_cast<double>(tracking) / 100.0, kTrackerBudget);
 }

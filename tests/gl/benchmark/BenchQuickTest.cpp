@@ -1,11 +1,13 @@
 // `thirdeye bench --quick`: runs, writes its four files, and every figure
-// in the JSON is positive and finite. No speed is asserted.
+// in the JSON is positive and finite: every case, object count and stage.
+// No speed is asserted.
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -78,11 +80,27 @@ TEST(BenchQuick, WritesEveryFigure) {
     for (const char* k : {"vendor", "renderer", "version"})
         EXPECT_FALSE(r["machine"]["gl"][k].get<std::string>().empty()) << k;
 
-    // 3 cases x 4 counts, plus the pipelined streaming runs.
+    // 3 cases x 4 counts, plus the pipelined streaming runs: each exactly once.
     ASSERT_EQ(r["runs"].size(), 16u);
+    std::set<std::string> combos;
+    for (const auto& run : r["runs"])
+        combos.insert(run["case"].get<std::string>() + "/" +
+                      std::to_string(run["objects"].get<int>()) + "/" +
+                      run["mode"].get<std::string>());
+    std::set<std::string> expected;
+    for (int n : {1, 10, 100, 1000}) {
+        for (const char* c : {"still", "tracking", "streaming"})
+            expected.insert(std::string(c) + "/" + std::to_string(n) + "/sequential");
+        expected.insert("streaming/" + std::to_string(n) + "/pipelined");
+    }
+    EXPECT_EQ(combos, expected);
     for (const auto& run : r["runs"]) {
         SCOPED_TRACE(run.dump());
         EXPECT_GT(run["frames"].get<int>(), 0);
+        for (const char* k : {"seconds", "fps"})
+            EXPECT_TRUE(run[k].is_number() && std::isfinite(run[k].get<double>()) &&
+                        run[k].get<double>() > 0)
+                << k;
         const auto& st = run["stages"];
         for (const char* k : {"background", "shadow pass", "main pass", "readback", "frame"})
             EXPECT_TRUE(st.contains(k)) << k;
@@ -96,9 +114,15 @@ TEST(BenchQuick, WritesEveryFigure) {
         } else {
             EXPECT_FALSE(st.contains("input")); // no new frames after the first
         }
-        for (const auto& [name, s] : st.items())
-            for (const char* k : {"median_ms", "p95_ms"})
-                EXPECT_TRUE(s.contains(k)) << name;
+        for (const auto& [name, s] : st.items()) {
+            // Every stage's figures: present, finite, positive; one sample per frame at least.
+            for (const char* k : {"median_ms", "p95_ms", "mean_ms"}) {
+                ASSERT_TRUE(s.contains(k) && s[k].is_number()) << name << " " << k;
+                const double v = s[k].get<double>();
+                EXPECT_TRUE(std::isfinite(v) && v > 0) << name << " " << k << " = " << v;
+            }
+            EXPECT_GT(s["samples"].get<long long>(), 0) << name;
+        }
     }
     EXPECT_EQ(r["pipelining"].size(), 4u);
     EXPECT_EQ(r["conversion"]["results"].size(), 5u);

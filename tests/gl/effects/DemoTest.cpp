@@ -6,6 +6,7 @@
 #include <Demos.hpp>
 #include <SharedData.hpp>
 #include <gtest/gtest.h>
+#include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <thirdeye/app/App.hpp>
@@ -34,25 +35,39 @@ class EffectsDemos : public test::GlTest {};
 
 } // namespace
 
-TEST_F(EffectsDemos, RunOnTheSyntheticTable) {
-    for (const char* name : {"shadow", "refraction", "light"}) {
-        SCOPED_TRACE(name);
-        auto app = demo(name, kSmall, 3);
+TEST_F(EffectsDemos, RunOnTheSyntheticTableAndDrawTheirEffect) {
+    // Each demo runs twice, the second time with exactly one parameter
+    // changed, the one that turns its effect off; the two outputs differ, so
+    // the effect drew. The light demo's read-out (text that shows the
+    // estimate) is off in both runs, so only the light's effect is compared.
+    struct Case {
+        const char* name;
+        std::vector<std::string> common;
+        std::string off;
+    };
+    const std::vector<Case> cases = {
+        {"shadow", {}, "shadow.enabled=false"},
+        {"refraction", {}, "refraction.index=1.0"},
+        {"light", {"lightdemo.readout=false"}, "light.estimate=false"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        std::vector<std::string> on = kSmall;
+        on.insert(on.end(), c.common.begin(), c.common.end());
+        auto app = demo(c.name, on, 3);
         EXPECT_EQ(app->run(), 0);
         EXPECT_EQ(app->framesRendered(), 3);
         const cv::Mat out = app->lastOutput();
         ASSERT_EQ(out.size(), cv::Size(320, 180));
-        // The same demo with its effect turned off differs: the effect drew.
-        std::vector<std::string> off = kSmall;
-        off.push_back(std::string(name) == "refraction" ? "scene.size=0.001"
-                                                        : "shadow.enabled=false");
-        if (std::string(name) != "refraction")
-            off.push_back("scene.companion=false");
-        auto plain = demo(name, off, 3);
+        std::vector<std::string> off = on;
+        off.push_back(c.off);
+        auto plain = demo(c.name, off, 3);
         EXPECT_EQ(plain->run(), 0);
         cv::Mat d;
         cv::absdiff(out, plain->lastOutput(), d);
-        EXPECT_GT(cv::countNonZero(d.reshape(1) > 16), 50);
+        const int changed = cv::countNonZero(d.reshape(1) > 16);
+        std::cout << c.name << ": " << changed << " channel values differ by more than 16\n";
+        EXPECT_GT(changed, 500); // measured: shadow 2247, refraction 4372, light 2202
     }
 }
 

@@ -53,15 +53,96 @@ TEST_F(FramebufferTest, DepthOnlyTargetWithADepthTextureForShadowPasses) {
     gl::setDepthTest(false);
 }
 
-TEST_F(FramebufferTest, CubeMapsAndFloatTexturesCanBeCreated) {
-    Texture cube = Texture::cube(64, TextureFormat::RGBA8);
-    EXPECT_TRUE(cube.isCube());
-    cv::Mat face(64, 64, CV_8UC4, cv::Scalar(1, 2, 3, 4));
-    for (int f = 0; f < 6; ++f)
-        cube.upload(face, static_cast<CubeFace>(f));
-    Texture hdr({32, 32}, TextureFormat::RGBA16F);
-    Framebuffer fb({.size = {32, 32}, .color = TextureFormat::RGBA16F});
-    EXPECT_NO_THROW(gl::checkError("cube and float textures"));
+namespace {
+
+// A full-target quad (MeshData::plane(2, 2) spans clip space) and its
+// texture coordinate.
+constexpr const char* kQuadVert = R"(
+layout(location = 0) in vec3 aPosition;
+out vec2 vUv;
+void main() {
+    vUv = aPosition.xy * 0.5 + 0.5;
+    gl_Position = vec4(aPosition.xy, 0.0, 1.0);
+}
+)";
+
+} // namespace
+
+TEST_F(FramebufferTest, EachCubeFaceReadsBackWhatWasUploadedToIt) {
+    Texture cube = Texture::cube(16, TextureFormat::RGBA8);
+    ASSERT_TRUE(cube.isCube());
+    cube.setSwizzle(Swizzle::SwapRB); // BGRA faces, as OpenCV makes them
+    std::vector<cv::Vec4b> colours;
+    for (int f = 0; f < 6; ++f) {
+        colours.emplace_back(static_cast<uchar>(10 + 40 * f), static_cast<uchar>(200 - 30 * f),
+                             static_cast<uchar>(f % 2 ? 250 : 5), 255);
+        cube.upload(cv::Mat(16, 16, CV_8UC4, cv::Scalar(colours.back())), static_cast<CubeFace>(f));
+    }
+    Shader s = Shader::fromSource("cube-read", kQuadVert, R"(
+uniform samplerCube uCube;
+uniform vec3 uDirection;
+in vec2 vUv;
+out vec4 fragColor;
+void main() { fragColor = texture(uCube, uDirection); }
+)");
+    // The centre direction of each face, in CubeFace order (+x, -x, +y, -y, +z, -z).
+    const glm::vec3 directions[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                     {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+    Framebuffer fb({.size = {4, 4}});
+    Mesh quad(MeshData::plane(2, 2));
+    for (int f = 0; f < 6; ++f) {
+        fb.bind();
+        gl::clear({0, 0, 0, 0});
+        s.use();
+        cube.bind(0);
+        s.set("uCube", 0);
+        s.set("uDirection", directions[f]);
+        quad.draw();
+        cv::Mat out;
+        fb.read(out, 4);
+        EXPECT_EQ(out.at<cv::Vec4b>(2, 2), colours[static_cast<std::size_t>(f)]) << "face " << f;
+    }
+    EXPECT_NO_THROW(gl::checkError("cube map read-back"));
+}
+
+TEST_F(FramebufferTest, AFloatTargetKeepsValuesBeyondZeroToOne) {
+    // Render 2.5, -1.0 and 0.1 into an RGBA16F target, then map them into
+    // 0..1 when sampling it into an 8-bit target: an 8-bit store would have
+    // clamped them to 1 and 0 first.
+    Framebuffer hdr({.size = {8, 8}, .color = TextureFormat::RGBA16F});
+    ASSERT_EQ(hdr.colorTexture().format(), TextureFormat::RGBA16F);
+    Mesh quad(MeshData::plane(2, 2));
+    Shader write = Shader::fromSource("float-write", kQuadVert, R"(
+in vec2 vUv;
+out vec4 fragColor;
+void main() { fragColor = vec4(2.5, -1.0, 0.1, 1.0); }
+)");
+    hdr.bind();
+    gl::clear({0, 0, 0, 0});
+    write.use();
+    quad.draw();
+
+    Shader map = Shader::fromSource("float-map", kQuadVert, R"(
+uniform sampler2D uHdr;
+in vec2 vUv;
+out vec4 fragColor;
+void main() { fragColor = vec4(texture(uHdr, vUv).rgb * 0.25 + 0.25, 1.0); }
+)");
+    Framebuffer ldr({.size = {8, 8}});
+    ldr.bind();
+    gl::clear({0, 0, 0, 0});
+    map.use();
+    hdr.colorTexture().bind(0);
+    map.set("uHdr", 0);
+    quad.draw();
+    cv::Mat out;
+    ldr.read(out);
+    // r: 2.5 * 0.25 + 0.25 = 0.875, g: -1 -> 0, b: 0.1 -> 0.275 (BGR order).
+    const cv::Vec3b px = out.at<cv::Vec3b>(4, 4);
+    EXPECT_NEAR(px[2], 0.875 * 255, 1.5);
+    EXPECT_NEAR(px[1], 0.0, 1.5);
+    EXPECT_NEAR(px[0], 0.275 * 255, 1.5);
+    EXPECT_NO_THROW(gl::checkError("float target read-back"));
 }
 
 TEST_F(FramebufferTest, AnEmptySizeIsAnError) {

@@ -20,6 +20,7 @@
 #include <fstream>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <iostream>
 #include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -68,8 +69,11 @@ TEST(CalibrateReal, ChessboardSamplePhotos) {
     te::LogCapture log;
     const te::CalibrationResult r = te::runCalibration(job);
 
+    std::cout << "chessboard photos: rms " << r.rms << " px, fx " << r.camera.fx() << ", fy "
+              << r.camera.fy() << ", cx " << r.camera.cx() << ", cy " << r.camera.cy() << ", k1 "
+              << r.camera.distortion.at<double>(0, 0) << "\n";
     EXPECT_EQ(r.usedViews, 6);
-    EXPECT_LE(r.rms, 0.6);
+    EXPECT_LE(r.rms, 0.45); // measured 0.174 px
     EXPECT_NEAR(r.camera.fx(), 539.0, 539.0 * 0.02);
     EXPECT_NEAR(r.camera.fy(), 539.0, 539.0 * 0.02);
     EXPECT_NEAR(r.camera.cx(), 320.0, 40.0);
@@ -143,6 +147,10 @@ TEST(CalibrateReal, CharucoTutorialPhotosMatchOpenCV) {
     fr["camera_matrix"] >> Kref;
     ASSERT_EQ(Kref.total(), 9u);
     const double fxRef = Kref.at<double>(0, 0), fyRef = Kref.at<double>(1, 1);
+    std::cout << "OpenCV's result: fx " << fxRef << ", fy " << fyRef << "\n";
+    std::cout << "charuco photos: rms " << r.rms << " px, fx " << r.camera.fx() << ", fy "
+              << r.camera.fy() << ", cx " << r.camera.cx() << ", cy " << r.camera.cy() << ", k1 "
+              << r.camera.distortion.at<double>(0, 0) << "\n";
     EXPECT_EQ(r.usedViews, 4);
     EXPECT_NEAR(r.camera.fx(), fxRef, 0.03 * fxRef);
     EXPECT_NEAR(r.camera.fy(), fyRef, 0.03 * fyRef);
@@ -189,12 +197,16 @@ TEST(CalibrateSynthetic, RecoversTheCameraThatRenderedTheViews) {
     for (int i = 0; i < 8; ++i)
         EXPECT_TRUE(cal.addView(syntheticView(i), "view" + std::to_string(i)).used()) << i;
     const te::CalibrationResult r = cal.calibrate();
-    EXPECT_LT(r.rms, 0.1);
-    EXPECT_NEAR(r.camera.fx(), 800.0, 800.0 * 0.005);
-    EXPECT_NEAR(r.camera.fy(), 800.0, 800.0 * 0.005);
-    EXPECT_NEAR(r.camera.cx(), 319.5, 2.0);
-    EXPECT_NEAR(r.camera.cy(), 239.5, 2.0);
-    EXPECT_NEAR(r.camera.distortion.at<double>(0, 0), 0.0, 0.02);
+    std::cout << "synthetic: rms " << r.rms << " px, fx " << r.camera.fx() << ", fy "
+              << r.camera.fy() << ", cx " << r.camera.cx() << ", cy " << r.camera.cy() << ", k1 "
+              << r.camera.distortion.at<double>(0, 0) << "\n";
+    // Bounds at 2-3x the measured error, so a real loss of accuracy fails.
+    EXPECT_LT(r.rms, 0.1);                                        // measured 0.050 px
+    EXPECT_NEAR(r.camera.fx(), 800.0, 0.8);                       // measured 800.32
+    EXPECT_NEAR(r.camera.fy(), 800.0, 0.5);                       // measured 800.19
+    EXPECT_NEAR(r.camera.cx(), 319.5, 1.0);                       // measured 319.12
+    EXPECT_NEAR(r.camera.cy(), 239.5, 0.4);                       // measured 239.35
+    EXPECT_NEAR(r.camera.distortion.at<double>(0, 0), 0.0, 6e-4); // measured -0.00022
     EXPECT_EQ(r.fits, 1);
 }
 
@@ -217,6 +229,9 @@ TEST(CalibrateSynthetic, OutlierViewIsDroppedAndTheFitRepeated) {
     ASSERT_TRUE(cal.addView(bent, "bent").used());
     te::LogCapture log;
     const te::CalibrationResult r = cal.calibrate();
+    std::cout << "outlier: rms " << r.rms << " px, fx " << r.camera.fx() << ", fy " << r.camera.fy()
+              << ", cx " << r.camera.cx() << ", cy " << r.camera.cy() << ", k1 "
+              << r.camera.distortion.at<double>(0, 0) << "\n";
     EXPECT_EQ(r.fits, 2);
     EXPECT_EQ(r.usedViews, 7);
     const te::ViewReport& b = r.views.back();
@@ -226,7 +241,7 @@ TEST(CalibrateSynthetic, OutlierViewIsDroppedAndTheFitRepeated) {
     EXPECT_GT(b.error, 0.5);
     EXPECT_LT(r.rms, 0.1);
     EXPECT_TRUE(log.contains("dropping bent"));
-    EXPECT_NEAR(r.camera.fx(), 800.0, 4.0);
+    EXPECT_NEAR(r.camera.fx(), 800.0, 1.0); // measured 800.42: as good as without the bent view
 }
 
 // Video input: frames sampled, repeated frames skipped as too similar.
@@ -252,6 +267,9 @@ TEST(CalibrateSynthetic, VideoFileWithRepeatedFrames) {
     job.calibrator.minMotion = -1; // auto: 2 % of the diagonal for video
     job.calibrator.flags = cv::CALIB_FIX_K3;
     const te::CalibrationResult r = te::runCalibration(job);
+    std::cout << "video: rms " << r.rms << " px, fx " << r.camera.fx() << ", fy " << r.camera.fy()
+              << ", cx " << r.camera.cx() << ", cy " << r.camera.cy() << ", k1 "
+              << r.camera.distortion.at<double>(0, 0) << "\n";
     EXPECT_EQ(r.views.size(), 18u);
     EXPECT_EQ(r.usedViews, 6);
     int similar = 0;
@@ -261,7 +279,7 @@ TEST(CalibrateSynthetic, VideoFileWithRepeatedFrames) {
             EXPECT_THAT(v.reason, HasSubstr("too similar to frame"));
         }
     EXPECT_EQ(similar, 12);
-    EXPECT_NEAR(r.camera.fx(), 800.0, 8.0);
+    EXPECT_NEAR(r.camera.fx(), 800.0, 0.8); // measured 800.31
     cv::FileStorage fs(job.output.string(), cv::FileStorage::READ);
     ASSERT_TRUE(fs.isOpened());
     EXPECT_EQ(static_cast<int>(fs["nr_of_frames"]), 6);

@@ -1,6 +1,6 @@
+#include <chrono>
 #include <gtest/gtest.h>
 #include <thirdeye/core/Stats.hpp>
-#include <thread>
 
 TEST(Stats, MedianAndP95OverSamples) {
     te::Stats stats;
@@ -34,14 +34,43 @@ TEST(Stats, StagesKeepOrderAndRingDropsOldSamples) {
     EXPECT_NE(stats.report().find("render"), std::string::npos);
 }
 
-TEST(Stats, ScopedTimerMeasuresElapsedTime) {
+namespace {
+
+// A clock the test moves by hand: ScopedTimer's reading is exact.
+std::chrono::steady_clock::time_point g_fakeNow{};
+std::chrono::steady_clock::time_point fakeNow() {
+    return g_fakeNow;
+}
+
+} // namespace
+
+TEST(Stats, ScopedTimerRecordsTheElapsedTimeInMilliseconds) {
     te::Stats stats;
-    auto id = stats.stage("sleep");
+    auto id = stats.stage("work");
+    g_fakeNow = std::chrono::steady_clock::time_point{} + std::chrono::seconds(100);
     {
-        te::ScopedTimer t(stats, id);
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        te::ScopedTimer t(stats, id, &fakeNow);
+        g_fakeNow += std::chrono::microseconds(20500);
     }
-    EXPECT_GE(stats.summary()[0].median, 19.0);
+    {
+        te::ScopedTimer t(stats, id, &fakeNow);
+        g_fakeNow += std::chrono::nanoseconds(1500);
+    }
+    const auto s = stats.summary();
+    ASSERT_EQ(s.size(), 1u);
+    EXPECT_EQ(s[0].count, 2u);
+    EXPECT_DOUBLE_EQ(s[0].max, 20.5);   // 20.5 ms, not 0.0205 s or 20500 us
+    EXPECT_DOUBLE_EQ(s[0].min, 0.0015); // sub-millisecond times are kept, not rounded
+}
+
+TEST(Stats, ScopedTimerReadsTheSteadyClockByDefault) {
+    // Behaviour only (no timing): one sample, not negative.
+    te::Stats stats;
+    auto id = stats.stage("now");
+    { te::ScopedTimer t(stats, id); }
+    const auto s = stats.summary();
+    ASSERT_EQ(s[0].count, 1u);
+    EXPECT_GE(s[0].median, 0.0);
 }
 
 TEST(Stats, PercentileOfEmptyIsZero) {

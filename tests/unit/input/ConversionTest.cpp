@@ -331,14 +331,6 @@ bool uniform(const te::Frame& f) {
     return true;
 }
 
-TEST(Conversion, TheTearingCheckDetectsAHalfWrittenFrame) {
-    te::Frame f = te::makeFrame(PixelFormat::RGBA, {64, 32});
-    f.pixels.setTo(cv::Scalar(10, 20, 30, 255));
-    EXPECT_TRUE(uniform(f));
-    f.pixels.rowRange(16, 32).setTo(cv::Scalar(200, 20, 30, 255));
-    EXPECT_FALSE(uniform(f));
-}
-
 TEST(Conversion, ParallelConverterNeverPublishesAHalfConvertedFrame) {
     // A writer converts solid-colour NV21 frames of alternating colours with
     // four threads and publishes each; a reader checks that every frame it

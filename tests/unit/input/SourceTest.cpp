@@ -3,24 +3,24 @@
 // synthetic scene, prefetching), and the bad-input cases with their messages.
 #include <SharedData.hpp>
 #include <chrono>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <gtest/gtest.h>
 #include <iostream>
+#include <mutex>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
-#include <thirdeye/core/Stats.hpp>
 #include <thirdeye/input/CameraSource.hpp>
 #include <thirdeye/input/ImageListSource.hpp>
 #include <thirdeye/input/LiveSource.hpp>
 #include <thirdeye/input/PrefetchSource.hpp>
 #include <thirdeye/input/SyntheticSource.hpp>
 #include <thirdeye/input/VideoSource.hpp>
-#include <thread>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -204,17 +204,39 @@ TEST(ImageListSource, ADirectoryIsAnErrorNamingIt) {
               "input.imagelist: cannot open '" + folder + "': it is a directory");
 }
 
+// Files nobody can read, root included (CI runs as root, where permission
+// bits do not apply): one gone between listing and reading, a symlink to
+// nowhere, a path through a regular file. Permission bits are checked too
+// where they apply.
 TEST(ImageListSource, UnreadableFileIsAnErrorNamingIt) {
     TempDir dir;
-    const std::string locked = dir.file("locked.png");
-    cv::imwrite(locked, levelImage(1));
-    fs::permissions(locked, fs::perms::none);
-    if (std::ifstream(locked).good())
-        GTEST_SKIP() << "running as root: permissions do not apply";
-    te::ImageListSource s({{locked}});
+    const std::string gone = dir.file("gone.png");
+    cv::imwrite(gone, levelImage(1));
+    te::ImageListSource s({{gone}});
+    fs::remove(gone); // listed while it was there, deleted before the read
     te::Frame f;
     EXPECT_EQ(errorOf([&] { s.read(f); }),
-              "input.imagelist: cannot read image '" + locked + "': Permission denied");
+              "input.imagelist: cannot read image '" + gone + "': No such file or directory");
+
+    const std::string dangling = dir.file("dangling.png");
+    fs::create_symlink(dir.file("missing") + "/target.png", dangling);
+    EXPECT_EQ(errorOf([&] { te::ImageListSource d({{dangling}}); }),
+              "input.imagelist: cannot open '" + dangling + "': no such file");
+
+    const std::string plain = dir.file("plain.png");
+    cv::imwrite(plain, levelImage(2));
+    const std::string through = plain + "/inner.png";
+    EXPECT_EQ(errorOf([&] { te::ImageListSource t({{through}}); }),
+              "input.imagelist: cannot open '" + through + "': no such file");
+
+    if (::geteuid() != 0) {
+        const std::string locked = dir.file("locked.png");
+        cv::imwrite(locked, levelImage(1));
+        fs::permissions(locked, fs::perms::none);
+        te::ImageListSource l({{locked}});
+        EXPECT_EQ(errorOf([&] { l.read(f); }),
+                  "input.imagelist: cannot read image '" + locked + "': Permission denied");
+    }
 }
 
 TEST(ImageListSource, OneBadEntryIsSkippedWithAWarning) {
@@ -358,51 +380,88 @@ TEST(VideoSource, TruncatedVideoEndsCleanlyWithAWarning) {
     std::string bytes((std::istreambuf_iterator<char>(in)), {});
     const std::string cut = dir.file("cut.avi");
     writeBytes(cut, bytes.substr(0, bytes.size() / 2));
+    // OpenCV's AVI demuxer reads the frames before the cut: the source ends
+    // (no error) and says the file is shorter than its header claims.
     te::LogCapture log;
+    te::VideoSource v({cut});
+    te::Frame f;
     int n = 0;
-    try {
-        te::VideoSource v({cut});
-        te::Frame f;
-        while (v.read(f) && n < 100)
-            ++n;
-        EXPECT_EQ(v.state(), te::SourceState::Ended);
-    } catch (const te::Error& e) {
-        // Some demuxers refuse a file without its index: that is a clean error too.
-        EXPECT_NE(std::string(e.what()).find("'" + cut + "'"), std::string::npos) << e.what();
-        return;
+    while (v.read(f) && n < 100) {
+        EXPECT_EQ(levelOf(f.pixels), n);
+        ++n;
     }
     std::cout << "truncated video: " << n << " of 40 frames decoded\n";
+    EXPECT_EQ(v.state(), te::SourceState::Ended);
     EXPECT_GT(n, 0);
     EXPECT_LT(n, 40);
-    EXPECT_TRUE(log.contains("ended after", te::LogLevel::Warning));
+    EXPECT_TRUE(log.contains("input.videofile: '" + cut + "' ended after " + std::to_string(n) +
+                                 " frames although it reports 40",
+                             te::LogLevel::Warning));
 }
 
 // ----------------------------------------------------------------- camera
 
-TEST(CameraSource, AMissingCameraIsReportedAtOnce) {
-    for (int index : {0, 7}) {
-        if (fs::exists(te::cameraDevicePath(index)))
-            continue; // a real camera is attached
-        const double t0 = te::nowSeconds();
+TEST(CameraSource, AMissingCameraIsReportedBeforeOpeningAnything) {
+    // Indices whose device node is absent on this machine (a real camera
+    // may sit at 0): the first free one and a far one. The message comes
+    // from the device check, before OpenCV's V4L2 open is tried.
+    int firstFree = 0;
+    while (fs::exists(te::cameraDevicePath(firstFree)))
+        ++firstFree;
+    ASSERT_FALSE(fs::exists(te::cameraDevicePath(999)));
+    for (int index : {firstFree, 999}) {
         EXPECT_EQ(errorOf([&] { te::CameraSource c({index}); }),
                   "no camera at index " + std::to_string(index) + ": /dev/video" +
                       std::to_string(index) + " does not exist");
-        EXPECT_LT(te::nowSeconds() - t0, 1.0);
     }
 }
 
 // ------------------------------------------------- live source (fake device)
 
-/// A device that delivers `frames` solid frames, `interval` apart, then
-/// either stops (returns false) or delivers an empty frame at `emptyAt`.
-class FakeGrabber : public te::FrameGrabber {
+/// What the test lets a GatedGrabber do: each frame comes only when the
+/// test releases it, so the order of events is the test's, never a ratio of
+/// sleeps. grabs counts grab() calls begun: grab n + 1 begins only after
+/// frame n was published.
+struct Gate {
+    std::mutex mutex;
+    std::condition_variable changed;
+    int released = 0, grabs = 0;
+    bool unplugged = false;
+
+    void release(int n) {
+        std::lock_guard lock(mutex);
+        released += n;
+        changed.notify_all();
+    }
+    void unplug() {
+        std::lock_guard lock(mutex);
+        unplugged = true;
+        changed.notify_all();
+    }
+    /// Waits until `n` grab() calls have begun (frame n - 1 is published).
+    void waitForGrab(int n) {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return grabs >= n; });
+    }
+};
+
+/// Unplugs the device when the test ends, before the source joins its thread.
+struct Unplug {
+    Gate& gate;
+    ~Unplug() { gate.unplug(); }
+};
+
+/// Solid 8x8 frames whose level is the frame number; frame `emptyAt` is empty.
+class GatedGrabber : public te::FrameGrabber {
 public:
-    FakeGrabber(int frames, double interval, int emptyAt = -1)
-        : m_frames(frames), m_interval(interval), m_emptyAt(emptyAt) {}
+    explicit GatedGrabber(Gate& gate, int emptyAt = -1) : m_gate(gate), m_emptyAt(emptyAt) {}
     bool grab(te::Frame& f) override {
-        if (m_n >= m_frames)
-            return false;
-        std::this_thread::sleep_for(std::chrono::duration<double>(m_interval));
+        std::unique_lock lock(m_gate.mutex);
+        ++m_gate.grabs;
+        m_gate.changed.notify_all();
+        m_gate.changed.wait(lock, [&] { return m_gate.unplugged || m_gate.released > m_n; });
+        if (m_gate.released <= m_n)
+            return false; // unplugged
         const int n = m_n++;
         if (n == m_emptyAt) {
             f.pixels.release();
@@ -418,64 +477,104 @@ public:
     std::string lastError() const override { return "unplugged"; }
 
 private:
-    int m_frames;
-    double m_interval;
+    Gate& m_gate;
     int m_emptyAt;
     int m_n = 0;
 };
 
 TEST(LiveSource, ReportsWhenTheDeviceStopsMidRun) {
-    te::LiveSource live(std::make_unique<FakeGrabber>(5, 0.001), {"test camera", "camera", 2.0});
+    Gate gate;
+    te::LiveSource live(std::make_unique<GatedGrabber>(gate), {"test camera", "camera", 2.0});
+    Unplug unplug{gate};
     EXPECT_TRUE(live.info().live);
     te::Frame f;
-    int n = 0;
-    while (live.read(f))
-        ++n;
-    EXPECT_GE(n, 1);
-    EXPECT_LE(n, 5);
+    for (int i = 0; i < 2; ++i) {
+        gate.release(1);
+        gate.waitForGrab(i + 2);
+        ASSERT_TRUE(live.read(f));
+        EXPECT_EQ(f.index, i);
+    }
+    gate.unplug();
+    EXPECT_FALSE(live.read(f));
     EXPECT_EQ(live.state(), te::SourceState::Failed);
     EXPECT_EQ(live.error(), "test camera stopped delivering frames: unplugged");
+    EXPECT_EQ(live.dropped(), 0u);
 }
 
 TEST(LiveSource, ASlowReaderGetsTheNewestFrameAndStaleOnesAreDropped) {
-    te::LiveSource live(std::make_unique<FakeGrabber>(60, 0.002), {"fast camera", "camera", 2.0});
+    Gate gate;
+    te::LiveSource live(std::make_unique<GatedGrabber>(gate), {"fast camera", "camera", 2.0});
+    Unplug unplug{gate};
     te::Frame f;
-    std::int64_t last = -1;
-    int reads = 0;
-    while (live.read(f)) {
-        EXPECT_GT(f.index, last); // never an older frame
-        EXPECT_EQ(int(f.pixels.at<cv::Vec3b>(0, 0)[0]), int(f.index));
-        last = f.index;
-        ++reads;
-        std::this_thread::sleep_for(std::chrono::milliseconds(15));
-    }
-    EXPECT_LT(reads, 60);
-    EXPECT_GT(live.dropped(), 0u);
+    // Frames 0-2 arrive while the reader is busy: it gets frame 2.
+    gate.release(3);
+    gate.waitForGrab(4);
+    ASSERT_TRUE(live.read(f));
+    EXPECT_EQ(f.index, 2);
+    EXPECT_EQ(int(f.pixels.at<cv::Vec3b>(0, 0)[0]), 2);
+    EXPECT_EQ(live.dropped(), 2u);
+    // One new frame: nothing is dropped.
+    gate.release(1);
+    gate.waitForGrab(5);
+    ASSERT_TRUE(live.read(f));
+    EXPECT_EQ(f.index, 3);
+    EXPECT_EQ(live.dropped(), 2u);
+    // Frames 4-7: only the newest is read, never an older one.
+    gate.release(4);
+    gate.waitForGrab(9);
+    ASSERT_TRUE(live.read(f));
+    EXPECT_EQ(f.index, 7);
+    EXPECT_EQ(int(f.pixels.at<cv::Vec3b>(0, 0)[0]), 7);
+    EXPECT_EQ(live.dropped(), 5u);
+    EXPECT_EQ(live.position(), 8);
 }
 
 TEST(LiveSource, NoFrameWithinTheTimeoutFails) {
-    te::LiveSource live(std::make_unique<FakeGrabber>(1, 0.3), {"slow camera", "camera", 0.1});
+    Gate gate; // never releases a frame
+    te::LiveSource live(std::make_unique<GatedGrabber>(gate), {"slow camera", "camera", 0.1});
+    Unplug unplug{gate};
     te::Frame f;
     EXPECT_FALSE(live.read(f));
     EXPECT_EQ(live.state(), te::SourceState::Failed);
     EXPECT_EQ(live.error(), "slow camera delivered no frame for 0.1 s");
 }
 
-TEST(LiveSource, ZeroSizeFrameIsAnErrorOrSkipped) {
-    {
-        te::LiveSource live(std::make_unique<FakeGrabber>(3, 0.01, 0), {"camera 3", "camera", 2.0});
-        te::Frame f;
-        EXPECT_EQ(errorOf([&] { live.read(f); }), "'camera 3': frame 0 is empty (0x0 pixels)");
-    }
-    te::LogCapture log;
+TEST(LiveSource, ZeroSizeFrameIsAnError) {
+    Gate gate;
+    te::LiveSource live(std::make_unique<GatedGrabber>(gate, 0), {"camera 3", "camera", 2.0});
+    Unplug unplug{gate};
+    gate.release(1);
+    te::Frame f;
+    EXPECT_EQ(errorOf([&] { live.read(f); }), "'camera 3': frame 0 is empty (0x0 pixels)");
+}
+
+TEST(LiveSource, ZeroSizeFrameIsSkippedWithAWarning) {
+    Gate gate;
+    // The next frame is released only once the empty one was read and
+    // skipped (its warning logged), so the empty frame is never dropped
+    // unseen.
+    std::vector<std::string> warnings;
+    const te::LogSink before = te::setLogSink([&](te::LogLevel level, std::string_view m) {
+        if (level != te::LogLevel::Warning)
+            return;
+        warnings.emplace_back(m);
+        gate.release(1);
+    });
     te::LiveOptions o{"camera 3", "camera", 2.0};
     o.onError = te::OnError::Skip;
-    te::LiveSource live(std::make_unique<FakeGrabber>(3, 0.01, 0), o);
-    te::Frame f;
-    ASSERT_TRUE(live.read(f));
-    EXPECT_FALSE(f.pixels.empty());
-    EXPECT_TRUE(log.contains("'camera 3': frame 0 is empty (0x0 pixels); skipping it",
-                             te::LogLevel::Warning));
+    {
+        te::LiveSource live(std::make_unique<GatedGrabber>(gate, 0), o);
+        Unplug unplug{gate};
+        gate.release(1);
+        te::Frame f;
+        ASSERT_TRUE(live.read(f));
+        EXPECT_EQ(f.index, 1);
+        EXPECT_FALSE(f.pixels.empty());
+    }
+    te::setLogSink(before);
+    EXPECT_EQ(warnings,
+              (std::vector<std::string>{"'camera 3': frame 0 is empty (0x0 pixels); skipping it "
+                                        "(input.onerror = skip)"}));
 }
 
 // -------------------------------------------------------------- synthetic

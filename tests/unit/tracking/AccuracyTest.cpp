@@ -94,33 +94,54 @@ Errors measure(const SyntheticOptions& so, const std::vector<std::string>& overr
     return e;
 }
 
-void expectAccurate(const Errors& e, const char* what) {
+// Upper bounds on the errors, per backend: 2-3x what the sweep measures
+// (the measured figure is written beside each), so a real loss of accuracy
+// fails while a different but equally good refinement passes.
+struct Bounds {
+    double cornerMedian;      // px
+    double cornerWorst;       // px: a corner several pixels off is a visibly wrong pose
+    double rotationMedian;    // degrees
+    double translationMedian; // fraction of the distance
+    double projectionWorst;   // px, projection * modelMatrix vs the detected corners
+};
+
+void expectAccurate(const Errors& e, const char* what, const Bounds& b) {
     ASSERT_GT(e.expected, 0) << what;
-    EXPECT_GE(e.found, e.expected * 9 / 10) << what << ": detection rate";
-    EXPECT_EQ(e.falseIds, 0) << what;
-    EXPECT_LE(percentile(e.corner, 50), 0.5) << what << ": median corner error, px";
-    EXPECT_LE(percentile(e.rotation, 50), 1.0) << what << ": median rotation error, deg";
-    EXPECT_LE(percentile(e.translation, 50), 0.01)
-        << what << ": median translation error / distance";
-    EXPECT_LE(percentile(e.projection, 100), 0.5)
-        << what << ": projection * modelMatrix vs corners, px";
-    // No outliers: a corner several pixels off is a visibly wrong pose.
-    EXPECT_LE(percentile(e.corner, 100), 1.0) << what << ": worst corner error, px";
     std::cout << what << ": found " << e.found << "/" << e.expected << ", corner median "
               << percentile(e.corner, 50) << " px (worst " << percentile(e.corner, 100)
               << "), rotation median " << percentile(e.rotation, 50) << " deg, translation median "
               << 100 * percentile(e.translation, 50) << " %, projection max "
               << percentile(e.projection, 100) << " px\n";
+    EXPECT_GE(e.found, e.expected * 9 / 10) << what << ": detection rate";
+    EXPECT_EQ(e.falseIds, 0) << what;
+    EXPECT_LE(percentile(e.corner, 50), b.cornerMedian) << what << ": median corner error, px";
+    EXPECT_LE(percentile(e.corner, 100), b.cornerWorst) << what << ": worst corner error, px";
+    EXPECT_LE(percentile(e.rotation, 50), b.rotationMedian)
+        << what << ": median rotation error, deg";
+    EXPECT_LE(percentile(e.translation, 50), b.translationMedian)
+        << what << ": median translation error / distance";
+    EXPECT_LE(percentile(e.projection, 100), b.projectionWorst)
+        << what << ": projection * modelMatrix vs corners, px";
 }
 
 TEST(AccuracyTest, ArucoDefaultsOnSyntheticSweep) {
-    expectAccurate(measure(sweep("DICT_6X6_250", {3, 17, 42}), {}, 24), "aruco");
+    expectAccurate(measure(sweep("DICT_6X6_250", {3, 17, 42}), {}, 24), "aruco",
+                   {.cornerMedian = 0.2,        // measured 0.077 px
+                    .cornerWorst = 1.0,         // measured 0.49 px
+                    .rotationMedian = 0.2,      // measured 0.075 deg
+                    .translationMedian = 0.001, // measured 0.042 %
+                    .projectionWorst = 0.5});   // measured 0.42 px (kept: already 1.2x)
 }
 
 TEST(AccuracyTest, AprilTagDefaultsOnTag36h11Sweep) {
     expectAccurate(
         measure(sweep("DICT_APRILTAG_36h11", {0, 9, 300}), {"tracker.backend=apriltag"}, 24),
-        "apriltag");
+        "apriltag",
+        {.cornerMedian = 0.2,         // measured 0.071 px
+         .cornerWorst = 1.0,          // measured 0.40 px
+         .rotationMedian = 0.15,      // measured 0.054 deg
+         .translationMedian = 0.0012, // measured 0.049 %
+         .projectionWorst = 0.3});    // measured 0.11 px
 }
 
 TEST(AccuracyTest, FilterLowersJitterOfAStaticCamera) {
