@@ -20,3 +20,8 @@ endfunction()
 # Seeds: fuzz/corpus/<name>/ (found by run-fuzzers from the binary's name).
 te_add_fuzzer(plf SOURCES PlfFuzzer.cpp LIBS thirdeye::config)
 te_add_fuzzer(schema SOURCES SchemaFuzzer.cpp LIBS thirdeye::config)
+te_add_fuzzer(gltf SOURCES GltfFuzzer.cpp LIBS thirdeye::render)
+te_add_fuzzer(obj SOURCES ObjFuzzer.cpp LIBS thirdeye::render)
+te_add_fuzzer(camera SOURCES CameraFuzzer.cpp LIBS thirdeye::core)
+te_add_fuzzer(shader SOURCES ShaderFuzzer.cpp LIBS thirdeye::render)
+te_add_fuzzer(image SOURCES ImageFuzzer.cpp LIBS thirdeye::core opencv_imgcodecs)

@@ -5,6 +5,9 @@
 //   thirdeye calibrate --video board.mp4 -o camera.yml
 #include "Command.hpp"
 
+#include <cmath>
+#include <cstdlib>
+
 #include <iostream>
 #include <memory>
 #include <opencv2/calib3d.hpp>
@@ -16,6 +19,18 @@
 
 namespace te::cli {
 namespace {
+
+// A length in mm that must be a finite number > 0 (CLI::PositiveNumber lets
+// "nan" through).
+const CLI::Validator kPositiveMm(
+    [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0)
+            return "must be a length in mm greater than 0, got '" + text + "'";
+        return {};
+    },
+    "MM>0");
 
 struct CalibrateArgs {
     std::vector<std::string> images;
@@ -70,8 +85,10 @@ Command addCalibrateCommand(CLI::App& app) {
                     "Chessboard: inner corners (default 9x6, a board of 10x7 squares); "
                     "ChArUco: squares (default 5x7)");
     cmd->add_option("--square", a->square,
-                    "Square side in mm (default 25 for a chessboard, 40 for ChArUco)");
-    cmd->add_option("--marker", a->marker, "ChArUco marker side in mm")->capture_default_str();
+                    "Square side in mm (default 25 for a chessboard, 40 for ChArUco)")
+        ->check(kPositiveMm);
+    cmd->add_option("--marker", a->marker, "ChArUco marker side in mm")->capture_default_str()
+        ->check(kPositiveMm);
     cmd->add_option("--dictionary", a->dictionary, "ChArUco marker dictionary")
         ->capture_default_str();
     cmd->add_option("--max-edge-width", a->maxEdgeWidth,

@@ -6,6 +6,9 @@
 //   thirdeye markers --board charuco --square 30 --size 15 -o charuco.pdf  (+ charuco.plf)
 #include "Command.hpp"
 
+#include <cmath>
+#include <cstdlib>
+
 #include <iostream>
 #include <memory>
 #include <string>
@@ -17,6 +20,18 @@
 
 namespace te::cli {
 namespace {
+
+// A length in mm that must be a finite number > 0 (CLI::PositiveNumber lets
+// "nan" through).
+const CLI::Validator kPositiveMm(
+    [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0)
+            return "must be a length in mm greater than 0, got '" + text + "'";
+        return {};
+    },
+    "MM>0");
 
 struct MarkersArgs {
     std::string output;
@@ -49,7 +64,8 @@ Command addMarkersCommand(CLI::App& app) {
     cmd->add_option("--ids", a->ids, "Marker ids: 7, 0-9 or 0-9,12,20-23")->capture_default_str();
     cmd->add_option("--size", a->size,
                     "Marker side in mm: the outer edge of the black border (default 50 on a sheet, "
-                    "25 on a grid board, 15 on a ChArUco board)");
+                    "25 on a grid board, 15 on a ChArUco board)")
+        ->check(kPositiveMm);
     cmd->add_option("--board", a->board, "Print a board instead: grid, charuco or chessboard")
         ->check(CLI::IsMember({"grid", "charuco", "chessboard"}));
     cmd->add_option("--columns", a->columns,
@@ -59,7 +75,8 @@ Command addMarkersCommand(CLI::App& app) {
     cmd->add_option("--separation", a->separation, "Grid board: gap between markers, mm")
         ->capture_default_str();
     cmd->add_option("--square", a->square,
-                    "ChArUco / chessboard square side, mm (default 30 / 20)");
+                    "ChArUco / chessboard square side, mm (default 30 / 20)")
+        ->check(kPositiveMm);
     cmd->add_option("--first-id", a->firstId, "Grid board: id of the top-left marker")
         ->capture_default_str();
     cmd->add_option("--paper", a->paper, "A3, A4, A5, Letter, Legal or WxH in mm")
@@ -72,7 +89,8 @@ Command addMarkersCommand(CLI::App& app) {
         ->capture_default_str();
     cmd->add_flag("--no-cut-marks", a->noCutMarks, "Leave out the cut marks");
     cmd->add_flag("--no-labels", a->noLabels, "Leave out the id under each marker");
-    cmd->add_option("--label-size", a->labelSize, "Text height, mm")->capture_default_str();
+    cmd->add_option("--label-size", a->labelSize, "Text height, mm")->capture_default_str()
+        ->check(kPositiveMm);
     cmd->add_option("--dpi", a->dpi, "PNG resolution")->capture_default_str();
 
     return {

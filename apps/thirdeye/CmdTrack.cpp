@@ -169,9 +169,13 @@ public:
     void commit() {
         if (!m_file)
             return;
+        errno = 0;
         m_out.close();
         if (!m_out)
-            throw Error("--output: writing '" + m_file->file().string() + "' failed");
+            throw Error("--output: writing '" + m_file->file().string() +
+                        "' failed: " + std::strerror(errno != 0 ? errno : EIO) +
+                        " (the existing file, if any, is kept)");
+        m_file->sync();
         m_file->commit();
     }
 
@@ -197,9 +201,10 @@ int runTrack(const TrackArgs& a) {
     const TrackerOptions trOpt = trackerOptions(pl);
     std::unique_ptr<FrameSource> source = makeFrameSource(inOpt);
     const SourceInfo info = source->info();
-    if (!a.output.empty() && a.frames == 0 && info.frameCount < 0)
-        throw Error("the source (" + info.name +
-                    ") has no end; give --frames N to write --output (or set "
+    if (!a.output.empty() && a.frames == 0 && (info.frameCount < 0 || inOpt.loop))
+        throw Error("the source (" + info.name + ") has no end" +
+                    (inOpt.loop ? std::string(" (input.loop is true)") : std::string()) +
+                    "; give --frames N to write --output (or set input.loop=false or "
                     "input.synthetic.frames)");
 
     OutputFile out(a.output);
@@ -214,6 +219,7 @@ int runTrack(const TrackArgs& a) {
 
     g_stop = false;
     auto previous = std::signal(SIGINT, onSignal);
+    auto previousTerm = std::signal(SIGTERM, onSignal); // as `run`: stop, write what was tracked
     while (!g_stop && (a.frames == 0 || frames < a.frames) && source->read(frame)) {
         if (!tracker) {
             // The camera: the calibration file; for synthetic frames without
@@ -247,6 +253,7 @@ int runTrack(const TrackArgs& a) {
         out.stream() << frameJson(frame, r, trOpt.board.type != BoardType::None, ms).dump() << '\n';
     }
     std::signal(SIGINT, previous);
+    std::signal(SIGTERM, previousTerm);
     if (source->state() == SourceState::Failed)
         logError("thirdeye track: the source stopped: " + source->error());
     out.commit();

@@ -23,14 +23,9 @@ void prepareOutputFile(const std::filesystem::path& file, const std::string& key
     }
     if (std::filesystem::is_directory(file, ec))
         throw Error(key + ": cannot write '" + file.string() + "': it is a directory");
-    // Try the temporary name now, so a bad path fails before any work.
-    const auto probe = partialPath(file);
-    {
-        std::ofstream out(probe, std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw Error(key + ": cannot write '" + file.string() + "': " + std::strerror(errno));
-    }
-    std::filesystem::remove(probe, ec);
+    // Make a temporary now (and drop it), so a bad path fails before any work.
+    PendingFile probe(file, key);
+    probe.temp();
 }
 
 void writeImageFile(const std::filesystem::path& file, const cv::Mat& image,
@@ -45,7 +40,8 @@ void writeImageFile(const std::filesystem::path& file, const cv::Mat& image,
     }
     if (!ok)
         throw Error(key + ": cannot write '" + file.string() +
-                    "' (OpenCV has no encoder for its extension?)");
+                    "' (OpenCV has no encoder for its extension, or the disk is full)");
+    pending.sync();
     pending.commit();
 }
 
@@ -95,6 +91,23 @@ void VideoSink::close() {
         return;
     }
     m_writer->release();
+    // cv::VideoWriter reports no write error: check the disk took it all and
+    // that the result reads back as a video before it replaces anything.
+    m_pending.sync();
+    if (!m_pending.direct()) {
+        cv::VideoCapture check;
+        bool readable = false;
+        try {
+            readable = check.open(m_pending.temp().string(), cv::CAP_FFMPEG) ||
+                       check.open(m_pending.temp().string(), cv::CAP_OPENCV_MJPEG);
+        } catch (const cv::Exception&) {
+            readable = false;
+        }
+        if (!readable)
+            throw Error("output.video: cannot write '" + m_file.string() +
+                        "': the finished file does not read back as a video (the encoder "
+                        "failed; the existing file, if any, is kept)");
+    }
     m_pending.commit();
     m_closed = true;
 }

@@ -9,6 +9,7 @@
 #include <thirdeye/calib/ImageList.hpp>
 #include <thirdeye/core/AtomicFile.hpp>
 #include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/ImageFile.hpp>
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/core/Stats.hpp>
 
@@ -34,9 +35,11 @@ void collectImages(const CalibrationJob& job, Calibrator& cal) {
         const std::string name = files[i].filename().string();
         const std::string tag =
             "[" + std::to_string(i + 1) + "/" + std::to_string(files.size()) + "] " + name + ": ";
-        cv::Mat img = cv::imread(files[i].string(), cv::IMREAD_COLOR);
-        if (img.empty()) {
-            const auto& v = cal.addUnreadable(name, "cannot be read as an image");
+        // One bad file rejects that view, not the calibration (bounded, checked decode).
+        cv::Mat img;
+        if (const std::string why = readImageFile(files[i], cv::IMREAD_COLOR, img);
+            !why.empty()) {
+            const auto& v = cal.addUnreadable(name, "cannot be read as an image: " + why);
             logInfo("calibrate: " + tag + viewLine(v));
             continue;
         }

@@ -13,6 +13,7 @@
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/core/AtomicFile.hpp>
 #include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/InputFile.hpp>
 
 namespace te {
 
@@ -110,26 +111,17 @@ void writeTree(const Node& group, int indent, bool withOrigin, std::string& out)
     }
 }
 
+// Regular files only (not /dev/zero, a FIFO), at most the configuration cap;
+// a UTF-8 byte order mark, which some editors write, is dropped.
 std::string readFile(const std::filesystem::path& file) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(file, ec))
-        throw Error("cannot read configuration file '" + file.string() +
-                    "': " + std::strerror(EISDIR));
-    std::FILE* f = std::fopen(file.c_str(), "rb");
-    if (!f)
-        throw Error("cannot read configuration file '" + file.string() +
-                    "': " + std::strerror(errno));
     std::string text;
-    char buf[65536];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0)
-        text.append(buf, n);
-    const bool failed = std::ferror(f);
-    const int err = errno;
-    std::fclose(f);
-    if (failed)
-        throw Error("cannot read configuration file '" + file.string() +
-                    "': " + std::strerror(err));
+    try {
+        text = readInputFile(file, limits().configBytes, "THIRDEYE_MAX_CONFIG_BYTES");
+    } catch (const Error& e) {
+        throw Error("cannot read configuration file '" + file.string() + "': " + e.what());
+    }
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+        text.erase(0, 3);
     return text;
 }
 

@@ -1,41 +1,13 @@
 #include "Calibration.hpp"
 
-#include <filesystem>
-#include <thirdeye/core/Error.hpp>
-#include <thirdeye/core/Log.hpp>
+#include <thirdeye/core/CameraModel.hpp>
 
 namespace te::detail {
 
+// One reader for camera files (te::CameraModel): the same node names, checks
+// and bounds as the tracker's tracker.calibrationfile.
 CameraIntrinsics loadIntrinsics(const std::string& path, const std::string& key) {
-    if (!std::filesystem::exists(path))
-        throw Error(key + ": cannot open '" + path + "': no such file");
-    cv::FileStorage fs;
-    try {
-        fs.open(path, cv::FileStorage::READ);
-    } catch (const cv::Exception& e) {
-        throw Error(key + ": cannot read '" + path + "' as an OpenCV YAML/XML file: " + e.msg);
-    }
-    if (!fs.isOpened())
-        throw Error(key + ": cannot read '" + path + "' as an OpenCV YAML/XML file");
-    CameraIntrinsics c;
-    cv::Mat k, d;
-    fs["camera_matrix"] >> k;
-    fs["distortion_coefficients"] >> d;
-    if (k.rows != 3 || k.cols != 3)
-        throw Error(key + ": '" + path + "' has no 3x3 'camera_matrix'");
-    k.convertTo(k, CV_64F);
-    c.K = cv::Matx33d(k.ptr<double>());
-    if (!d.empty()) {
-        d.convertTo(d, CV_64F);
-        c.distortion = d.reshape(1, 1).clone();
-    }
-    int w = 0, h = 0;
-    if (!fs["image_width"].empty())
-        fs["image_width"] >> w;
-    if (!fs["image_height"].empty())
-        fs["image_height"] >> h;
-    c.imageSize = cv::Size(w, h);
-    return c;
+    return CameraModel::fromFile(path, key).intrinsics();
 }
 
 CameraIntrinsics scaleIntrinsics(const CameraIntrinsics& in, cv::Size size) {

@@ -6,8 +6,8 @@
 
 namespace te::detail {
 
-/// Reads camera_matrix, distortion_coefficients and (if present)
-/// image_width/image_height from `path`; `key` names the setting in errors.
+/// Reads a camera file through te::CameraModel::fromFile (camera_matrix or K
+/// or cameraMatrix, distortion, optional size); `key` names the setting in errors.
 CameraIntrinsics loadIntrinsics(const std::string& path, const std::string& key);
 /// The same camera for another image size (focal lengths and principal
 /// point scaled, pixel centres kept at integer coordinates).

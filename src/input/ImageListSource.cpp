@@ -4,6 +4,8 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/ImageFile.hpp>
+#include <thirdeye/core/InputFile.hpp>
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/core/Stats.hpp>
 #include <thirdeye/input/ImageListSource.hpp>
@@ -20,7 +22,7 @@ std::string fileProblem(const std::string& path) {
         return "no such file";
     if (std::filesystem::is_directory(path, ec))
         return "it is a directory";
-    return {};
+    return regularFileProblem(path); // a FIFO or device would block or never end
 }
 
 } // namespace
@@ -64,32 +66,11 @@ void ImageListSource::seek(std::int64_t index) {
 bool ImageListSource::decode(std::int64_t i) {
     const std::string& path = m_files[i];
     const std::string prefix = std::string(kKey) + ": cannot read image '" + path + "': ";
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    if (!in) {
-        badInput(prefix + std::strerror(errno));
-        return false;
-    }
-    const std::streamsize size = in.tellg();
-    if (size <= 0) {
-        badInput(prefix + "the file is empty (0 bytes)");
-        return false;
-    }
-    m_bytes.resize(std::size_t(size));
-    in.seekg(0);
-    if (!in.read(m_bytes.data(), size)) {
-        badInput(prefix + "reading it failed (" + std::strerror(errno) + ")");
-        return false;
-    }
+    // Bounded (a regular file, the byte and pixel caps) and checked for
+    // truncation before OpenCV decodes it (te::readImageFile).
     cv::Mat decoded;
-    try {
-        decoded = cv::imdecode(cv::Mat(1, int(size), CV_8U, m_bytes.data()), cv::IMREAD_COLOR);
-    } catch (const cv::Exception& e) {
-        badInput(prefix + "OpenCV failed to decode it (" + e.msg + ")");
-        return false;
-    }
-    if (decoded.empty()) {
-        badInput(prefix + "it is not an image OpenCV can decode (corrupt, truncated or an "
-                          "unsupported format)");
+    if (const std::string why = readImageFile(path, cv::IMREAD_COLOR, decoded); !why.empty()) {
+        badInput(prefix + why);
         return false;
     }
     m_image = decoded;

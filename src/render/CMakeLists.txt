@@ -15,7 +15,7 @@ add_custom_command(OUTPUT ${_te_shader_cpp}
 
 te_add_module(render
   SOURCES
-    GlState.cpp Shader.cpp EmbeddedShaders.cpp ${_te_shader_cpp}
+    GlState.cpp Shader.cpp ShaderSource.cpp EmbeddedShaders.cpp ${_te_shader_cpp}
     Texture.cpp TextureStreamer.cpp Framebuffer.cpp Background.cpp
     MeshData.cpp Mesh.cpp ModelData.cpp ModelGltf.cpp Model.cpp
     RenderOptions.cpp

@@ -4,7 +4,12 @@
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
 #include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/ImageFile.hpp>
+#include <thirdeye/core/InputFile.hpp>
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/render/ModelData.hpp>
 #include <tiny_obj_loader.h>
@@ -21,19 +26,18 @@ std::string lowerExt(const std::filesystem::path& p) {
     return e;
 }
 
-void requireFile(const std::filesystem::path& file) {
-    std::error_code ec;
-    if (!std::filesystem::exists(file, ec))
-        throw Error("model '" + file.string() + "': no such file");
-    if (!std::filesystem::is_regular_file(file, ec))
-        throw Error("model '" + file.string() + "': not a regular file");
-}
-
-cv::Mat readTexture(const std::filesystem::path& file, const std::filesystem::path& model) {
-    cv::Mat img = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
-    if (img.empty()) {
-        logWarning("model '" + model.string() + "': cannot read texture '" + file.string() +
-                   "'; using the diffuse colour");
+cv::Mat readTexture(const std::filesystem::path& folder, const std::string& name,
+                    const std::filesystem::path& model) {
+    std::filesystem::path file;
+    try {
+        file = resolveInside(folder, name);
+    } catch (const Error& e) {
+        throw Error("model '" + model.string() + "': texture " + e.what());
+    }
+    cv::Mat img;
+    if (const std::string why = readImageFile(file, cv::IMREAD_UNCHANGED, img); !why.empty()) {
+        logWarning("model '" + model.string() + "': cannot read texture '" + name + "': " + why +
+                   "; using the diffuse colour");
         return {};
     }
     if (img.depth() == CV_16U)
@@ -41,6 +45,114 @@ cv::Mat readTexture(const std::filesystem::path& file, const std::filesystem::pa
     if (img.channels() == 1)
         cv::cvtColor(img, img, cv::COLOR_GRAY2BGR);
     return img;
+}
+
+// `mtllib` files, read only from inside the model's folder and under the cap.
+class ConfinedMaterialReader final : public tinyobj::MaterialReader {
+public:
+    ConfinedMaterialReader(std::filesystem::path folder, std::uint64_t maxBytes)
+        : m_folder(std::move(folder)), m_maxBytes(maxBytes) {}
+    bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                    std::map<std::string, int>* matMap, std::string* warn,
+                    std::string* err) override {
+        std::string text;
+        try {
+            text = readInputFile(resolveInside(m_folder, name), m_maxBytes,
+                                 "THIRDEYE_MAX_MODEL_BYTES");
+        } catch (const Error& e) {
+            problems.push_back("mtllib " + std::string(e.what()));
+            return false;
+        }
+        std::istringstream in(text);
+        tinyobj::LoadMtl(matMap, materials, &in, warn, err);
+        return true;
+    }
+    std::vector<std::string> problems;
+
+private:
+    std::filesystem::path m_folder;
+    std::uint64_t m_maxBytes;
+};
+
+// Before tinyobjloader parses: faces of at most 255 corners (its own limit,
+// and its triangulation is quadratic in them), vertex and corner counts
+// within the cap.
+void precheckObj(std::string_view text, const std::filesystem::path& file, const Limits& caps) {
+    std::uint64_t vertices = 0, corners = 0;
+    std::size_t lineNo = 0;
+    for (std::size_t pos = 0; pos < text.size();) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string_view::npos)
+            end = text.size();
+        const std::string_view line = text.substr(pos, end - pos);
+        pos = end + 1;
+        ++lineNo;
+        std::size_t i = line.find_first_not_of(" \t");
+        if (i == std::string_view::npos || i + 1 >= line.size() ||
+            (line[i + 1] != ' ' && line[i + 1] != '\t'))
+            continue;
+        if (line[i] == 'v') {
+            if (++vertices > caps.modelVertices)
+                throw Error("model '" + file.string() + "': more than " +
+                            std::to_string(caps.modelVertices) +
+                            " vertices (raise the limit with THIRDEYE_MAX_MODEL_VERTICES)");
+            // x y z must be finite numbers (tinyobjloader would read "nan" as 0 or NaN).
+            const std::string coords(line.substr(i + 1));
+            const char* c = coords.c_str();
+            for (int k = 0; k < 3; ++k) {
+                char* end = nullptr;
+                const double value = std::strtod(c, &end);
+                if (end == c || !std::isfinite(value))
+                    throw Error("model '" + file.string() + "': vertex " +
+                                std::to_string(vertices) +
+                                " is not a finite number (NaN or infinity)");
+                c = end;
+            }
+        } else if (line[i] == 'f') {
+            std::size_t n = 0;
+            bool outOfRange = false;
+            for (std::size_t k = i + 1; k < line.size();) {
+                while (k < line.size() && (line[k] == ' ' || line[k] == '\t' || line[k] == '\r'))
+                    ++k;
+                if (k >= line.size() || line[k] == '#')
+                    break;
+                ++n;
+                // The position index, which tinyobjloader's triangulation
+                // reads unchecked: it must name a vertex defined above.
+                const bool negative = line[k] == '-';
+                std::size_t d = negative ? k + 1 : k;
+                std::uint64_t v = 0;
+                while (d < line.size() && line[d] >= '0' && line[d] <= '9' && v <= vertices)
+                    v = v * 10 + static_cast<std::uint64_t>(line[d++] - '0');
+                outOfRange = outOfRange || v == 0 || v > vertices;
+                k = d;
+                while (k < line.size() && line[k] != ' ' && line[k] != '\t' && line[k] != '\r')
+                    ++k;
+            }
+            if (n > 3 && outOfRange)
+                throw Error("model '" + file.string() + "':" + std::to_string(lineNo) +
+                            ": a face uses a vertex that is not defined before it (the file has " +
+                            std::to_string(vertices) + " so far)");
+            if (n > 255)
+                throw Error("model '" + file.string() + "':" + std::to_string(lineNo) +
+                            ": a face with " + std::to_string(n) +
+                            " corners; ThirdEye reads faces of at most 255 (triangulate it "
+                            "in a modelling tool)");
+            corners += n;
+            if (corners > 3 * caps.modelVertices)
+                throw Error("model '" + file.string() + "': more than " +
+                            std::to_string(3 * caps.modelVertices) +
+                            " face corners (3 x THIRDEYE_MAX_MODEL_VERTICES)");
+        }
+    }
+}
+
+void requireFinite(const std::vector<tinyobj::real_t>& values, std::size_t per,
+                   const char* what, const std::filesystem::path& file) {
+    for (std::size_t i = 0; i < values.size(); ++i)
+        if (!std::isfinite(values[i]))
+            throw Error("model '" + file.string() + "': " + what + " " +
+                        std::to_string(i / per + 1) + " is not a finite number (NaN or infinity)");
 }
 
 } // namespace
@@ -80,27 +192,39 @@ ModelData ModelData::load(const std::filesystem::path& file) {
 }
 
 ModelData ModelData::loadObj(const std::filesystem::path& file) {
-    requireFile(file);
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;
-    config.mtl_search_path = file.parent_path().string();
-    tinyobj::ObjReader reader;
-    const bool ok = reader.ParseFromFile(file.string(), config);
-    std::string err = reader.Error();
+    const Limits caps = limits();
+    std::string text;
+    try {
+        text = readInputFile(file, caps.modelBytes, "THIRDEYE_MAX_MODEL_BYTES");
+    } catch (const Error& e) {
+        throw Error("model '" + file.string() + "': " + e.what());
+    }
+    precheckObj(text, file, caps);
+    const std::filesystem::path folder = file.parent_path().empty() ? "." : file.parent_path();
+    ConfinedMaterialReader mtl(folder, caps.modelBytes);
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> mats;
+    std::string warn, err;
+    bool ok = false;
+    {
+        std::istringstream in(text);
+        text = std::string(); // tinyobjloader keeps its own copy of what it needs
+        ok = tinyobj::LoadObj(&attrib, &shapes, &mats, &warn, &err, &in, &mtl, true, false);
+    }
+    if (!mtl.problems.empty())
+        throw Error("model '" + file.string() + "': " + mtl.problems.front());
     while (!err.empty() && err.back() == '\n')
         err.pop_back();
     if (!ok)
         throw Error("model '" + file.string() + "': " + (err.empty() ? "cannot parse" : err));
-    if (!reader.Warning().empty()) {
-        std::string w = reader.Warning();
-        while (!w.empty() && w.back() == '\n')
-            w.pop_back();
-        logWarning("model '" + file.string() + "': " + w);
-    }
-    const auto& attrib = reader.GetAttrib();
-    const auto& shapes = reader.GetShapes();
-    const auto& mats = reader.GetMaterials();
+    while (!warn.empty() && warn.back() == '\n')
+        warn.pop_back();
+    if (!warn.empty())
+        logWarning("model '" + file.string() + "': " + warn);
+    requireFinite(attrib.vertices, 3, "vertex", file);
+    requireFinite(attrib.normals, 3, "normal", file);
+    requireFinite(attrib.texcoords, 2, "texture coordinate", file);
 
     ModelData model;
     model.source = file;
@@ -111,7 +235,7 @@ ModelData ModelData::loadObj(const std::filesystem::path& file) {
         mat.specular = {m.specular[0], m.specular[1], m.specular[2]};
         mat.shininess = m.shininess > 0 ? m.shininess : 32.0f;
         if (!m.diffuse_texname.empty())
-            mat.diffuseImage = readTexture(file.parent_path() / m.diffuse_texname, file);
+            mat.diffuseImage = readTexture(folder, m.diffuse_texname, file);
         model.materials.push_back(std::move(mat));
     }
     const int defaultMaterial = static_cast<int>(model.materials.size());
@@ -132,11 +256,17 @@ ModelData ModelData::loadObj(const std::filesystem::path& file) {
     std::map<int, Build> builds;
     for (const auto& shape : shapes) {
         const auto& idx = shape.mesh.indices;
+        std::size_t first = 0; // of face f in idx
         for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
+            const std::size_t corners = shape.mesh.num_face_vertices[f];
+            const std::size_t at = first;
+            first += corners;
+            if (corners != 3 || first > idx.size())
+                continue; // a degenerate face (triangulation leaves only triangles)
             const int matId = shape.mesh.material_ids.size() > f ? shape.mesh.material_ids[f] : -1;
             Build& b = builds[matId >= 0 && matId < defaultMaterial ? matId : defaultMaterial];
             for (int k = 0; k < 3; ++k) {
-                const auto& i = idx[f * 3 + static_cast<std::size_t>(k)];
+                const auto& i = idx[at + static_cast<std::size_t>(k)];
                 if (i.vertex_index < 0 || static_cast<std::size_t>(i.vertex_index) >= vCount)
                     throw Error("model '" + file.string() + "': face " + std::to_string(f + 1) +
                                 " of '" + shape.name + "' uses vertex " +

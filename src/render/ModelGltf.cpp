@@ -1,6 +1,7 @@
 // glTF 2.0 loading for ModelData (kept apart: tiny_gltf.h is a large header).
 #include <cstring>
 #include <functional>
+#include <optional>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -8,6 +9,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/ImageFile.hpp>
+#include <thirdeye/core/InputFile.hpp>
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/render/ModelData.hpp>
 #include <tiny_gltf.h>
@@ -16,15 +19,17 @@ namespace te {
 
 namespace {
 
-// Images are decoded by OpenCV, whatever tinygltf's build includes.
+// Images are decoded by OpenCV, whatever tinygltf's build includes, under
+// the image pixel cap.
 bool decodeImage(tinygltf::Image* image, const int /*index*/, std::string* err,
                  std::string* /*warn*/, int /*reqWidth*/, int /*reqHeight*/,
                  const unsigned char* bytes, int size, void* /*user*/) {
-    cv::Mat raw(1, size, CV_8UC1, const_cast<unsigned char*>(bytes));
-    cv::Mat img = cv::imdecode(raw, cv::IMREAD_COLOR);
-    if (img.empty()) {
+    cv::Mat img;
+    const std::string why = te::decodeImage(
+        {bytes, size > 0 ? static_cast<std::size_t>(size) : 0u}, cv::IMREAD_COLOR, img);
+    if (!why.empty()) {
         if (err)
-            *err += "cannot decode image '" + image->uri + "'\n";
+            *err += "image '" + image->uri + "': " + why + "\n";
         return false;
     }
     cv::cvtColor(img, img, cv::COLOR_BGR2RGBA);
@@ -35,6 +40,75 @@ bool decodeImage(tinygltf::Image* image, const int /*index*/, std::string* err,
     image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
     image->image.assign(img.data, img.data + img.total() * img.elemSize());
     return true;
+}
+
+// Files a glTF refers to (buffers, images): tinygltf joins the decoded URI
+// to the base folder we give it; these callbacks take the URI back off and
+// let only files inside the model's folder through (te::resolveInside).
+struct Confinement {
+    std::filesystem::path folder;
+    std::string prefix;               // "<folder>/" as tinygltf joins it
+    std::vector<std::string> refused; // messages, first one reported
+    std::uint64_t maxBytes = 0;
+};
+
+std::optional<std::filesystem::path> confined(const std::string& joined, Confinement& c) {
+    if (joined.compare(0, c.prefix.size(), c.prefix) != 0)
+        return std::nullopt; // tinygltf's second guess ("./<uri>"): never outside the folder
+    try {
+        return resolveInside(c.folder, joined.substr(c.prefix.size()));
+    } catch (const Error& e) {
+        c.refused.push_back(e.what());
+        return std::nullopt;
+    }
+}
+
+bool confinedExists(const std::string& joined, void* user) {
+    auto& c = *static_cast<Confinement*>(user);
+    const auto p = confined(joined, c);
+    return p && regularFileProblem(*p).empty();
+}
+
+std::string noExpansion(const std::string& path, void*) {
+    return path; // tinygltf's default runs wordexp on it
+}
+
+bool confinedRead(std::vector<unsigned char>* out, std::string* err, const std::string& joined,
+                  void* user) {
+    auto& c = *static_cast<Confinement*>(user);
+    const auto p = confined(joined, c);
+    if (!p) {
+        if (err)
+            *err = "refused";
+        return false;
+    }
+    try {
+        const std::string bytes = readInputFile(*p, c.maxBytes, "THIRDEYE_MAX_MODEL_BYTES");
+        out->assign(bytes.begin(), bytes.end());
+        return true;
+    } catch (const Error& e) {
+        if (err)
+            *err = e.what();
+        return false;
+    }
+}
+
+bool noWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+    if (err)
+        *err = "writing is not supported";
+    return false;
+}
+
+// a + b and a * b, or fail: every size from the file is checked for wrapping.
+std::size_t add(std::size_t a, std::size_t b, bool& overflow) {
+    std::size_t r = 0;
+    overflow = overflow || __builtin_add_overflow(a, b, &r);
+    return r;
+}
+std::size_t mul(std::size_t a, std::size_t b, bool& overflow) {
+    std::size_t r = 0;
+    overflow = overflow || __builtin_mul_overflow(a, b, &r);
+    return r;
 }
 
 glm::mat4 nodeMatrix(const tinygltf::Node& n) {
@@ -57,8 +131,31 @@ glm::mat4 nodeMatrix(const tinygltf::Node& n) {
 
 class Reader {
 public:
-    Reader(const tinygltf::Model& m, const std::filesystem::path& file)
-        : m_model(m), m_file(file) {}
+    Reader(const tinygltf::Model& m, const std::filesystem::path& file, const Limits& caps)
+        : m_model(m), m_file(file), m_caps(caps) {}
+
+    // Counts `n` more vertices (or indices, 3 per vertex allowed) of the
+    // expanded model against the cap, before anything is allocated.
+    void countVertices(std::size_t n) {
+        m_vertices += n;
+        if (n > m_caps.modelVertices || m_vertices > m_caps.modelVertices)
+            fail("the scene expands to more than " + std::to_string(m_caps.modelVertices) +
+                 " vertices (node instances counted; raise the limit with "
+                 "THIRDEYE_MAX_MODEL_VERTICES)");
+    }
+    void countIndices(std::size_t n) {
+        m_indices += n;
+        if (n > 3 * m_caps.modelVertices || m_indices > 3 * m_caps.modelVertices)
+            fail("the scene expands to more than " + std::to_string(3 * m_caps.modelVertices) +
+                 " indices (3 x THIRDEYE_MAX_MODEL_VERTICES; node instances counted)");
+    }
+    void countInstance() {
+        if (++m_instances > m_caps.modelInstances)
+            fail("the scene expands to more than " + std::to_string(m_caps.modelInstances) +
+                 " node instances (a node listed as a child of several parents counts once "
+                 "per path; raise the limit with THIRDEYE_MAX_MODEL_INSTANCES)");
+    }
+    std::size_t count(int index) const { return accessor(index).count; }
 
     [[noreturn]] void fail(const std::string& what) const {
         throw Error("model '" + m_file.string() + "': " + what);
@@ -73,8 +170,8 @@ public:
                  "attributes are supported)");
         if (tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)) != components)
             fail("accessor " + std::to_string(index) + " has the wrong number of components");
-        std::vector<float> out(a.count * static_cast<std::size_t>(components));
         const auto [data, stride] = bytes(a, sizeof(float) * static_cast<std::size_t>(components));
+        std::vector<float> out(a.count * static_cast<std::size_t>(components)); // bounded by bytes()
         for (std::size_t i = 0; i < a.count; ++i)
             std::memcpy(&out[i * static_cast<std::size_t>(components)], data + i * stride,
                         sizeof(float) * static_cast<std::size_t>(components));
@@ -126,33 +223,63 @@ private:
         if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= m_model.buffers.size())
             fail("a buffer view points to a missing buffer");
         const auto& buffer = m_model.buffers[static_cast<std::size_t>(view.buffer)];
+        if (view.byteStride != 0 && view.byteStride < elementSize)
+            fail("a buffer view's byteStride (" + std::to_string(view.byteStride) +
+                 ") is smaller than its elements (" + std::to_string(elementSize) + " bytes)");
         const std::size_t stride = view.byteStride ? view.byteStride : elementSize;
-        const std::size_t start = view.byteOffset + a.byteOffset;
-        const std::size_t end = a.count ? start + stride * (a.count - 1) + elementSize : start;
-        if (end > buffer.data.size() || end > view.byteOffset + view.byteLength)
-            fail("an accessor reads past the end of its buffer");
+        bool overflow = false;
+        const std::size_t start = add(view.byteOffset, a.byteOffset, overflow);
+        std::size_t end = start;
+        if (a.count > 0)
+            end = add(start, add(mul(stride, a.count - 1, overflow), elementSize, overflow),
+                      overflow);
+        const std::size_t viewEnd = add(view.byteOffset, view.byteLength, overflow);
+        if (overflow || end > buffer.data.size() || end > viewEnd)
+            fail("accessor of " + std::to_string(a.count) +
+                 " elements reads past the end of its buffer view or buffer");
         return {buffer.data.data() + start, stride};
     }
 
     const tinygltf::Model& m_model;
     const std::filesystem::path& m_file;
+    Limits m_caps;
+    std::size_t m_vertices = 0, m_indices = 0, m_instances = 0;
 };
 
 } // namespace
 
 ModelData ModelData::loadGltf(const std::filesystem::path& file) {
-    {
-        std::error_code ec;
-        if (!std::filesystem::is_regular_file(file, ec))
-            throw Error("model '" + file.string() + "': no such file");
+    const Limits caps = limits();
+    std::string bytes;
+    try {
+        bytes = readInputFile(file, caps.modelBytes, "THIRDEYE_MAX_MODEL_BYTES");
+    } catch (const Error& e) {
+        throw Error("model '" + file.string() + "': " + e.what());
     }
+    Confinement confinement;
+    confinement.folder = file.parent_path().empty() ? "." : file.parent_path();
+    const std::string base = confinement.folder.string();
+    confinement.prefix = base + (base.back() == '/' ? "" : "/");
+    confinement.maxBytes = caps.modelBytes;
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&decodeImage, nullptr);
+    loader.SetFsCallbacks({&confinedExists, &noExpansion, &confinedRead, &noWrite, &confinement});
     tinygltf::Model gm;
     std::string err, warn;
     const bool binary = file.extension() == ".glb" || file.extension() == ".GLB";
-    const bool ok = binary ? loader.LoadBinaryFromFile(&gm, &err, &warn, file.string())
-                           : loader.LoadASCIIFromFile(&gm, &err, &warn, file.string());
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+    if (bytes.size() > 0xFFFFFFFFu)
+        throw Error("model '" + file.string() + "': larger than 4 GiB");
+    const auto size = static_cast<unsigned int>(bytes.size());
+    bool ok = false;
+    try {
+        ok = binary ? loader.LoadBinaryFromMemory(&gm, &err, &warn, data, size, base)
+                    : loader.LoadASCIIFromString(&gm, &err, &warn, bytes.data(), size, base);
+    } catch (const std::exception& e) { // nlohmann::json on malformed numbers, bad_alloc
+        throw Error("model '" + file.string() + "': cannot parse (" + e.what() + ")");
+    }
+    if (!confinement.refused.empty())
+        throw Error("model '" + file.string() + "': " + confinement.refused.front());
     while (!err.empty() && err.back() == '\n')
         err.pop_back();
     while (!warn.empty() && warn.back() == '\n')
@@ -178,7 +305,9 @@ ModelData ModelData::loadGltf(const std::filesystem::path& file) {
             const int src = gm.textures[static_cast<std::size_t>(tex)].source;
             if (src >= 0 && static_cast<std::size_t>(src) < gm.images.size()) {
                 const auto& img = gm.images[static_cast<std::size_t>(src)];
-                if (!img.image.empty() && img.component == 4 && img.bits == 8) {
+                if (!img.image.empty() && img.component == 4 && img.bits == 8 && img.width > 0 &&
+                    img.height > 0 &&
+                    img.image.size() == std::size_t(img.width) * std::size_t(img.height) * 4) {
                     cv::Mat rgba(img.height, img.width, CV_8UC4,
                                  const_cast<unsigned char*>(img.image.data()));
                     cv::cvtColor(rgba, mat.diffuseImage, cv::COLOR_RGBA2BGRA);
@@ -190,11 +319,12 @@ ModelData ModelData::loadGltf(const std::filesystem::path& file) {
     const int defaultMaterial = static_cast<int>(model.materials.size());
     model.materials.push_back(Material{});
 
-    const Reader reader(gm, file);
+    Reader reader(gm, file, caps);
     std::function<void(int, const glm::mat4&, int)> visit =
         [&](int nodeIndex, const glm::mat4& parent, int depth) {
             if (depth > 64)
                 reader.fail("the node hierarchy is too deep (a cycle?)");
+            reader.countInstance();
             if (nodeIndex < 0 || static_cast<std::size_t>(nodeIndex) >= gm.nodes.size())
                 reader.fail("node " + std::to_string(nodeIndex) + " does not exist");
             const auto& node = gm.nodes[static_cast<std::size_t>(nodeIndex)];
@@ -210,6 +340,11 @@ ModelData ModelData::loadGltf(const std::filesystem::path& file) {
                     if (pos == prim.attributes.end())
                         reader.fail("a primitive has no POSITION");
                     MeshData mesh;
+                    reader.countVertices(reader.count(pos->second));
+                    if (prim.indices >= 0)
+                        reader.countIndices(reader.count(prim.indices));
+                    else
+                        reader.countIndices(reader.count(pos->second));
                     const auto p = reader.floats(pos->second, 3);
                     for (std::size_t i = 0; i + 2 < p.size(); i += 3)
                         mesh.positions.push_back({p[i], p[i + 1], p[i + 2]});

@@ -1,5 +1,5 @@
 te_add_module(tracking
-  SOURCES CameraModel.cpp Pose.cpp PoseFilter.cpp TrackerOptions.cpp
+  SOURCES Pose.cpp PoseFilter.cpp TrackerOptions.cpp
           ArucoBackend.cpp AprilTagBackend.cpp MarkerTracker.cpp
   PUBLIC_LIBS thirdeye::core thirdeye::markers thirdeye::input thirdeye::config
               opencv_aruco opencv_calib3d opencv_imgproc glm::glm

@@ -49,7 +49,6 @@ private:
     std::int64_t m_position = 0;
     std::int64_t m_decodedIndex = -1;
     cv::Mat m_image;
-    std::vector<char> m_bytes;
 };
 
 } // namespace te

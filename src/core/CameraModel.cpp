@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <string_view>
 #include <initializer_list>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/persistence.hpp>
@@ -6,7 +8,8 @@
 #include <system_error>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
-#include <thirdeye/tracking/CameraModel.hpp>
+#include <thirdeye/core/CameraModel.hpp>
+#include <thirdeye/core/InputFile.hpp>
 
 namespace te {
 namespace {
@@ -47,6 +50,67 @@ cv::Mat readMatrix(const cv::FileNode& node, const std::string& what) {
     return m;
 }
 
+// The deepest nesting in a FileStorage text (XML elements; YAML/JSON flow
+// brackets plus block indentation), so that a file nested 100000 levels deep
+// is refused before OpenCV's recursive parser overflows the stack. Counts
+// generously: each leading space or '-' of a YAML line is one level.
+int nestingDepth(std::string_view t) {
+    const bool xml = t.find_first_not_of(" \t\r\n") != std::string_view::npos &&
+                     t[t.find_first_not_of(" \t\r\n")] == '<';
+    int depth = 0, deepest = 0;
+    if (xml) {
+        for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+            if (t[i] != '<')
+                continue;
+            const char c = t[i + 1];
+            if (c == '/')
+                --depth;
+            else if (c != '?' && c != '!') {
+                const std::size_t close = t.find('>', i);
+                if (close == std::string_view::npos)
+                    break;
+                if (t[close - 1] != '/')
+                    deepest = std::max(deepest, ++depth);
+                i = close;
+            }
+        }
+        return deepest;
+    }
+    char quote = 0;
+    bool lineStart = true, comment = false;
+    int indent = 0;
+    for (const char c : t) {
+        if (c == '\n') {
+            lineStart = true;
+            comment = false;
+            indent = 0;
+            quote = 0; // flow scalars spanning lines are rare; resync per line
+            continue;
+        }
+        if (comment)
+            continue;
+        if (lineStart && (c == ' ' || c == '\t' || c == '-' || c == '?')) {
+            deepest = std::max(deepest, depth + ++indent / 2);
+            continue;
+        }
+        lineStart = false;
+        if (quote) {
+            if (c == quote)
+                quote = 0;
+            continue;
+        }
+        if (c == '"' || c == '\'')
+            quote = c;
+        else if (c == '#')
+            comment = true;
+        else if (c == '[' || c == '{')
+            deepest = std::max(deepest, ++depth + indent / 2);
+        else if ((c == ']' || c == '}') && depth > 0)
+            --depth;
+    }
+    return deepest;
+}
+
 } // namespace
 
 CameraModel::CameraModel() : CameraModel(fromFieldOfView(60.0, {640, 480})) {}
@@ -68,10 +132,25 @@ CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::
     if (std::filesystem::is_directory(file, ec))
         throw Error(where + ": is a directory, not a calibration file");
 
+    // Bounded before OpenCV sees it: size, then nesting depth.
+    const Limits caps = limits();
+    std::string text;
+    try {
+        text = readInputFile(file, caps.calibrationBytes, "THIRDEYE_MAX_CALIBRATION_BYTES");
+    } catch (const Error& e) {
+        throw Error(where + ": " + e.what());
+    }
+    if (text.empty())
+        throw Error(where + ": the file is empty");
+    if (const int depth = nestingDepth(text); depth > caps.calibrationDepth)
+        throw Error(where + ": nested " + std::to_string(depth) + " levels deep; a calibration " +
+                    "file nests at most " + std::to_string(caps.calibrationDepth) +
+                    " (is it a calibration file?)");
+
     cv::FileStorage fs;
     try {
-        if (!fs.open(file.string(), cv::FileStorage::READ))
-            throw Error(where + ": cannot be read as an OpenCV FileStorage file (XML or YAML)");
+        if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY))
+            throw Error(where + ": cannot be read as an OpenCV FileStorage file (XML, YAML or JSON)");
     } catch (const cv::Exception& e) {
         throw Error(where + ": malformed calibration file (OpenCV: " + e.msg + ")");
     }

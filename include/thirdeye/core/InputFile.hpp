@@ -1,0 +1,78 @@
+// Reading files a user gives (configurations, calibration files, models,
+// images) as hostile input: only regular files (not /dev/zero, a FIFO or a
+// folder), never more than a stated number of bytes, every file a loader
+// refers to resolved inside the referring file's folder.
+//
+// The caps (Limits) have defaults that no real ThirdEye input comes near and
+// can be raised through environment variables, read when the cap is used
+// (they apply before any configuration is read, so they cannot be keys of it):
+//
+//   THIRDEYE_MAX_CONFIG_BYTES       16 MiB   .plf configuration files
+//   THIRDEYE_MAX_CALIBRATION_BYTES   4 MiB   camera calibration files (YAML, JSON, XML)
+//   THIRDEYE_MAX_MODEL_BYTES       512 MiB   a model file and each file it refers to
+//   THIRDEYE_MAX_MODEL_VERTICES     50 M     vertices of one model, instances expanded
+//   THIRDEYE_MAX_MODEL_INSTANCES   100 k     glTF node instances (a node listed twice counts twice)
+//   THIRDEYE_MAX_IMAGE_PIXELS      100 M     pixels of one image (width x height)
+//   THIRDEYE_MAX_IMAGE_BYTES       512 MiB   bytes of one image file
+//
+//   std::string text = te::readInputFile("camera.yml", te::limits().calibrationBytes,
+//                                        "THIRDEYE_MAX_CALIBRATION_BYTES");
+//   auto tex = te::resolveInside("models/duck", "textures/duck.png");   // models/duck/textures/duck.png
+//   te::resolveInside("models/duck", "../../etc/passwd");               // throws te::Error
+//
+// Errors are te::Error with the reason only ("is a character device, not a
+// regular file", "is 7.0 GiB; the limit is 16 MiB (raise it with
+// THIRDEYE_MAX_CONFIG_BYTES)"): callers put the key or file in front.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace te {
+
+struct Limits {
+    std::uint64_t configBytes = 16ull << 20;
+    std::uint64_t calibrationBytes = 4ull << 20;
+    int calibrationDepth = 64; // nesting of maps, lists or XML elements
+    std::uint64_t modelBytes = 512ull << 20;
+    std::uint64_t modelVertices = 50'000'000;
+    std::uint64_t modelInstances = 100'000;
+    std::uint64_t imagePixels = 100'000'000;
+    std::uint64_t imageBytes = 512ull << 20;
+};
+
+/// The caps, each from its environment variable when set to a positive number.
+Limits limits();
+
+/// "12 MiB", "3.5 GiB": for messages.
+std::string byteText(std::uint64_t bytes);
+
+/// Why `file` is not a regular file that can be opened (strerror's "No such
+/// file or directory", "Is a directory"; "is a FIFO (named pipe), not a
+/// regular file", ...), or empty when it is.
+/// Symbolic links are followed.
+std::string regularFileProblem(const std::filesystem::path& file);
+
+/// The whole of `file`, refused (te::Error, reason only) when it is not a
+/// regular file or holds more than `maxBytes` (`envName` is the variable that
+/// raises the cap, named in the message). Reads at most maxBytes + 1 bytes, so
+/// a file that grows while read is refused too.
+std::string readInputFile(const std::filesystem::path& file, std::uint64_t maxBytes,
+                          std::string_view envName);
+
+/// `%XX` sequences decoded (URI style); throws te::Error on a malformed one or
+/// one that decodes to a NUL byte.
+std::string percentDecode(std::string_view text);
+
+/// The file that `reference` (as written in a file of `folder`) names, when it
+/// lies inside `folder`: a relative path without '..' leading out, no
+/// backslash or NUL, and no symbolic link inside `folder` leading out. With
+/// `decode` the reference is percent-decoded first (glTF URIs; every check is
+/// made after decoding). Otherwise throws te::Error whose message names the
+/// reference and the rule, never whether the file it points at exists.
+std::filesystem::path resolveInside(const std::filesystem::path& folder,
+                                    std::string_view reference, bool decode = false);
+
+} // namespace te

@@ -1,0 +1,428 @@
+// Hostile input, one test per class of issue 14: each asserts the error (exit
+// code or exception) and its text, that the canary file outside the test's
+// folder never appears in any output, and that no output is lost.
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <thirdeye/core/AtomicFile.hpp>
+#include <thirdeye/core/CameraModel.hpp>
+#include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/ImageFile.hpp>
+#include <thirdeye/core/InputFile.hpp>
+#include <thirdeye/render/ModelData.hpp>
+#include <thirdeye/render/Shader.hpp>
+#include <thirdeye/render/ShaderSource.hpp>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+namespace {
+
+const std::string kCanary = "CANARY-3f9a1c-never-print-me";
+
+// root/canary.txt (outside), root/work/ (the test's folder).
+struct Sandbox {
+    fs::path root;
+    fs::path work;
+    Sandbox() {
+        const auto* t = ::testing::UnitTest::GetInstance()->current_test_info();
+        root = fs::temp_directory_path() /
+               ("te-hostile-" + std::to_string(::getpid()) + "-" + t->name());
+        work = root / "work";
+        fs::remove_all(root);
+        fs::create_directories(work);
+        std::ofstream(root / "canary.txt") << kCanary << "\n";
+    }
+    ~Sandbox() { fs::remove_all(root); }
+    fs::path put(const std::string& name, const std::string& bytes) const {
+        const auto p = work / name;
+        fs::create_directories(p.parent_path());
+        std::ofstream(p, std::ios::binary) << bytes;
+        return p;
+    }
+    std::vector<std::string> names() const {
+        std::vector<std::string> out;
+        for (const auto& e : fs::directory_iterator(work))
+            out.push_back(e.path().filename().string());
+        std::sort(out.begin(), out.end());
+        return out;
+    }
+};
+
+std::string errorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const te::Error& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+std::string read(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+#ifdef THIRDEYE_CLI
+struct Result {
+    int code = -1;
+    std::string out;
+};
+Result cli(const std::string& args, const std::string& env = "") {
+    const std::string cmd = env + " '" + std::string(THIRDEYE_CLI) + "' " + args + " 2>&1";
+    Result r;
+    std::FILE* p = ::popen(cmd.c_str(), "r");
+    if (!p)
+        return r;
+    std::array<char, 4096> buf;
+    std::size_t n;
+    while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0)
+        r.out.append(buf.data(), n);
+    const int status = ::pclose(p);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+#endif
+
+std::string repeat(const std::string& s, int n) {
+    std::string out;
+    out.reserve(s.size() * static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+        out += s;
+    return out;
+}
+
+// A glTF with one 36-byte buffer (a triangle) embedded as a data URI.
+std::string gltf(const std::string& accessorCount, const std::string& nodes,
+                 const std::string& bufferUri = {}) {
+    const std::string uri =
+        bufferUri.empty()
+            ? "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"
+            : bufferUri;
+    return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":)" + nodes +
+           R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)"
+           R"("accessors":[{"bufferView":0,"componentType":5126,"count":)" +
+           accessorCount + R"(,"type":"VEC3"}],)"
+           R"("bufferViews":[{"buffer":0,"byteLength":36}],)"
+           R"("buffers":[{"byteLength":36,"uri":")" +
+           uri + R"("}]})";
+}
+
+} // namespace
+
+// ---- crashes and runaway memory -------------------------------------------
+
+TEST(Hostile, DeeplyNestedCalibrationFilesAreRefusedBeforeOpenCvParsesThem) {
+    Sandbox s;
+    const auto yaml = s.put("deep.yml", "%YAML:1.0\na: " + repeat("- ", 100000) + "1\n");
+    const auto json = s.put("deep.json", "{\"a\": " + repeat("[", 100000) + "}");
+    const auto xml =
+        s.put("deep.xml", "<?xml version=\"1.0\"?>\n<opencv_storage>" + repeat("<a>", 100000));
+    for (const auto& f : {yaml, json, xml}) {
+        const std::string e = errorOf([&] { te::CameraModel::fromFile(f); });
+        EXPECT_THAT(e, HasSubstr("tracker.calibrationfile: '" + f.string() + "': nested "));
+        EXPECT_THAT(e, HasSubstr("levels deep; a calibration file nests at most 64"));
+    }
+}
+
+TEST(Hostile, OversizedCalibrationFileIsRefused) {
+    Sandbox s;
+    const auto f = s.put("big.yml", "%YAML:1.0\n" + std::string(5u << 20, '#'));
+    EXPECT_THAT(errorOf([&] { te::CameraModel::fromFile(f); }),
+                HasSubstr("the limit is 4 MiB (raise it with THIRDEYE_MAX_CALIBRATION_BYTES)"));
+}
+
+TEST(Hostile, GltfAccessorCountsThatWrapAreCaught) {
+    Sandbox s;
+    for (const std::string count : {"4611686018427387904", "4611686018427387903",
+                                    "18446744073709551615", "1537228672809129302"}) {
+        const auto f = s.put("wrap.gltf", gltf(count, R"([{"mesh":0}])"));
+        const std::string e = errorOf([&] { te::ModelData::loadGltf(f); });
+        EXPECT_THAT(e, HasSubstr("model '" + f.string() + "': ")) << count;
+        EXPECT_THAT(e, Not(HasSubstr("(no error)"))) << count;
+    }
+    // The honest file still loads.
+    EXPECT_EQ(te::ModelData::loadGltf(s.put("ok.gltf", gltf("3", R"([{"mesh":0}])")))
+                  .triangleCount(),
+              1u);
+}
+
+TEST(Hostile, GltfInstanceBombNamesTheBound) {
+    Sandbox s;
+    // 60 levels, each node listing the next twice: 2^60 instances.
+    std::string nodes = "[";
+    for (int i = 0; i < 60; ++i)
+        nodes += R"({"mesh":0,"children":[)" + std::to_string(i + 1) + "," +
+                 std::to_string(i + 1) + "]},";
+    nodes += R"({"mesh":0}])";
+    const auto f = s.put("bomb.gltf", gltf("3", nodes));
+    EXPECT_THAT(errorOf([&] { te::ModelData::loadGltf(f); }),
+                HasSubstr("the scene expands to more than 100000 node instances"));
+}
+
+TEST(Hostile, ObjFaceOfManyCornersIsRefusedAtOnce) {
+    Sandbox s;
+    std::string obj;
+    for (int i = 0; i < 300000; ++i)
+        obj += "v " + std::to_string(i) + " 0 0\n";
+    obj += "f";
+    for (int i = 1; i <= 300000; ++i)
+        obj += " " + std::to_string(i);
+    obj += "\n";
+    const auto f = s.put("huge-face.obj", obj);
+    EXPECT_EQ(errorOf([&] { te::ModelData::loadObj(f); }),
+              "model '" + f.string() +
+                  "':300001: a face with 300000 corners; ThirdEye reads faces of at most 255 "
+                  "(triangulate it in a modelling tool)");
+}
+
+TEST(Hostile, ObjNonFiniteVerticesAreErrors) {
+    Sandbox s;
+    const auto f = s.put("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 inf 0\nf 1 2 3\n");
+    EXPECT_EQ(errorOf([&] { te::ModelData::loadObj(f); }),
+              "model '" + f.string() + "': vertex 2 is not a finite number (NaN or infinity)");
+}
+
+TEST(Hostile, ImagesDeclaringTooManyPixelsAreRefusedBeforeDecoding) {
+    // PNG signature + IHDR of 30000 x 30000, nothing after.
+    std::string png = "\x89PNG\r\n\x1a\n";
+    png += std::string("\x00\x00\x00\x0dIHDR", 8);
+    png += std::string("\x00\x00\x75\x30\x00\x00\x75\x30\x08\x02\x00\x00\x00", 13);
+    png += std::string(4, '\0');
+    cv::Mat out;
+    EXPECT_EQ(te::decodeImage({reinterpret_cast<const unsigned char*>(png.data()), png.size()},
+                              cv::IMREAD_COLOR, out),
+              "declares 30000x30000 pixels; the limit is 100000000 pixels (raise it with "
+              "THIRDEYE_MAX_IMAGE_PIXELS)");
+    EXPECT_TRUE(out.empty());
+}
+
+TEST(Hostile, TruncatedJpegIsAnError) {
+    cv::Mat img(64, 64, CV_8UC3, cv::Scalar(10, 200, 30));
+    std::vector<unsigned char> jpg;
+    ASSERT_TRUE(cv::imencode(".jpg", img, jpg));
+    cv::Mat out;
+    EXPECT_EQ(te::decodeImage(jpg, cv::IMREAD_COLOR, out), "");
+    jpg.resize(jpg.size() * 2 / 3);
+    EXPECT_EQ(te::decodeImage(jpg, cv::IMREAD_COLOR, out),
+              "the JPEG data is truncated (no end-of-image marker)");
+}
+
+#ifdef THIRDEYE_CLI
+TEST(Hostile, DevicesAndFifosAreNotReadAsConfigurations) {
+    const Result r = cli("config check /dev/zero");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_THAT(r.out, HasSubstr("cannot read configuration file '/dev/zero': is a character "
+                                 "device, not a regular file"));
+}
+
+TEST(Hostile, ConfigurationSizeIsCappedWithItsKey) {
+    Sandbox s;
+    const auto f = s.put("big.plf", "# " + std::string(3000, 'x') + "\n");
+    const Result r = cli("config check '" + f.string() + "'", "THIRDEYE_MAX_CONFIG_BYTES=1000");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_THAT(r.out, HasSubstr("the limit is 1000 bytes (raise it with THIRDEYE_MAX_CONFIG_BYTES)"));
+}
+
+TEST(Hostile, AByteOrderMarkIsAccepted) {
+    Sandbox s;
+    const auto f = s.put("bom.plf", "\xEF\xBB\xBFwindowtitle = \"x\";\n");
+    const Result r = cli("config check '" + f.string() + "'");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_THAT(r.out, Not(HasSubstr("invalid parameter name")));
+}
+
+TEST(Hostile, ALoopingSourceCannotWriteAnEndlessOutput) {
+    Sandbox s;
+    const auto img = s.work / "a.png";
+    cv::imwrite(img.string(), cv::Mat(48, 64, CV_8UC3, cv::Scalar(255, 255, 255)));
+    const Result r = cli("track '" + img.string() + "' --set input.loop=true --output '" +
+                         (s.work / "x.jsonl").string() + "'");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_THAT(r.out, HasSubstr("has no end (input.loop is true); give --frames N"));
+    EXPECT_EQ(s.names(), std::vector<std::string>{"a.png"});
+}
+
+TEST(Hostile, LengthsMustBePositiveNumbers) {
+    Sandbox s;
+    const std::string out = " -o '" + (s.work / "m.pdf").string() + "'";
+    for (const std::string bad : {"--size 0", "--size nan", "--square -20"}) {
+        const Result r = cli("markers " + bad + out);
+        EXPECT_NE(r.code, 0) << bad;
+        EXPECT_THAT(r.out, HasSubstr("must be a length in mm greater than 0")) << bad;
+    }
+    const Result c = cli("calibrate --square 0" + out + " '" + s.work.string() + "'");
+    EXPECT_NE(c.code, 0);
+    EXPECT_THAT(c.out, HasSubstr("must be a length in mm greater than 0, got '0'"));
+    EXPECT_TRUE(s.names().empty());
+}
+
+TEST(Hostile, TrackStopsOnSigtermAndKeepsItsOutputWhole) {
+    Sandbox s;
+    const auto out = s.work / "x.jsonl";
+    const std::string cmd = "'" + std::string(THIRDEYE_CLI) +
+                            "' track --frames 100000 --set input.size.width=160 --set "
+                            "input.size.height=120 --output '" +
+                            out.string() + "' >/dev/null 2>&1 & pid=$!; sleep 3; kill -TERM $pid; "
+                                           "wait $pid; echo rc=$?";
+    std::FILE* p = ::popen(cmd.c_str(), "r");
+    ASSERT_TRUE(p);
+    char buf[64] = {};
+    const std::size_t n = std::fread(buf, 1, sizeof buf - 1, p);
+    ::pclose(p);
+    EXPECT_EQ(std::string(buf, n), "rc=0\n");
+    EXPECT_EQ(s.names(), std::vector<std::string>{"x.jsonl"}); // no partial left
+    const std::string text = read(out);
+    ASSERT_FALSE(text.empty());
+    EXPECT_EQ(text.back(), '\n'); // whole lines only
+}
+#endif
+
+// ---- files outside their folder -------------------------------------------
+
+TEST(Hostile, GltfBufferUrisOutsideTheFolderAreRefused) {
+    Sandbox s;
+    for (const std::string uri : {"/etc/passwd", "../canary.txt", "..%2Fcanary.txt",
+                                  "%2E%2E/canary.txt", "sub/../../canary.txt"}) {
+        const auto f = s.put("m.gltf", gltf("3", R"([{"mesh":0}])", uri));
+        const std::string e = errorOf([&] { te::ModelData::loadGltf(f); });
+        EXPECT_THAT(e, HasSubstr("is refused")) << uri;
+        EXPECT_THAT(e, Not(HasSubstr(kCanary))) << uri;
+        EXPECT_THAT(e, Not(HasSubstr("size"))) << uri; // nothing about the refused file
+    }
+    // A buffer inside the folder is fine.
+    std::string bin(36, '\0');
+    const float one = 1.0f;
+    std::memcpy(&bin[12], &one, 4);
+    std::memcpy(&bin[28], &one, 4);
+    s.put("data/tri.bin", bin);
+    EXPECT_EQ(te::ModelData::loadGltf(s.put("in.gltf", gltf("3", R"([{"mesh":0}])", "data/tri.bin")))
+                  .triangleCount(),
+              1u);
+}
+
+TEST(Hostile, ObjMtllibAndTexturesOutsideTheFolderAreRefused) {
+    Sandbox s;
+    for (const std::string ref : {"/etc/passwd", "../canary.txt", "../../etc/shadow"}) {
+        const auto f = s.put("m.obj", "mtllib " + ref + "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        const std::string e = errorOf([&] { te::ModelData::loadObj(f); });
+        EXPECT_THAT(e, HasSubstr("mtllib '" + ref + "' is refused")) << ref;
+        EXPECT_THAT(e, Not(HasSubstr(kCanary)));
+    }
+    s.put("m.mtl", "newmtl a\nKd 1 0 0\nmap_Kd ../canary.txt\n");
+    const auto f = s.put("t.obj", "mtllib m.mtl\nusemtl a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    EXPECT_THAT(errorOf([&] { te::ModelData::loadObj(f); }),
+                HasSubstr("texture '../canary.txt' is refused"));
+}
+
+TEST(Hostile, ShaderIncludesOutsideTheFolderAreRefused) {
+    Sandbox s;
+    s.put("m.frag", "#include \"../canary.txt\"\n");
+    const std::string e =
+        errorOf([&] { te::expandShader("m.frag", "#include \"../canary.txt\"\n", s.work); });
+    EXPECT_THAT(e, HasSubstr("'../canary.txt' is refused: '..' leads out of the folder"));
+    EXPECT_THAT(e, Not(HasSubstr(kCanary)));
+}
+
+TEST(Hostile, AMissingShaderFolderIsAnErrorNotASilentFallback) {
+    Sandbox s;
+    EXPECT_EQ(errorOf([&] {
+                  te::Shader::load("model.vert", "model.frag", {.directory = s.work / "nope"});
+              }),
+              "render.shaderdir '" + (s.work / "nope").string() + "': no such folder");
+    s.put("file", "x");
+    EXPECT_EQ(errorOf([&] {
+                  te::Shader::load("model.vert", "model.frag", {.directory = s.work / "file"});
+              }),
+              "render.shaderdir '" + (s.work / "file").string() + "': is not a folder");
+}
+
+TEST(Hostile, ResolveInsideChecksAfterDecoding) {
+    Sandbox s;
+    EXPECT_EQ(te::resolveInside(s.work, "a/b.png"), s.work / "a/b.png");
+    EXPECT_EQ(te::resolveInside(s.work, "a%20b.png", true), s.work / "a b.png");
+    for (const std::string bad : {"..%2f..%2fetc%2fpasswd", "%2fetc%2fpasswd", "a%00b", "%zz",
+                                  "..\\..\\x", ""})
+        EXPECT_THAT(errorOf([&] { te::resolveInside(s.work, bad, true); }), HasSubstr("is refused"))
+            << bad;
+    fs::create_symlink(s.root / "canary.txt", s.work / "link.txt");
+    EXPECT_THAT(errorOf([&] { te::resolveInside(s.work, "link.txt"); }),
+                HasSubstr("a symbolic link leads out of the folder"));
+}
+
+// ---- outputs ----------------------------------------------------------------
+
+TEST(Hostile, TemporariesAreUniqueAndStaleOnesAreCleaned) {
+    Sandbox s;
+    const auto target = s.work / "v.mp4";
+    te::PendingFile a(target, "t"), b(target, "t");
+    EXPECT_NE(a.temp(), b.temp());
+    EXPECT_THAT(a.temp().filename().string(),
+                testing::StartsWith("v.partial-" + std::to_string(::getpid()) + "-"));
+    // A temporary of a process that is gone (a reaped child) is removed.
+    const pid_t child = ::fork();
+    if (child == 0)
+        ::_exit(0);
+    ::waitpid(child, nullptr, 0);
+    s.put("v.partial-" + std::to_string(child) + "-abcdef.mp4", "stale");
+    s.put("v.partial.mp4", "old-style stale");
+    s.put("other.partial-1-abcdef.mp4", "not ours");
+    EXPECT_EQ(te::removeStalePartials(target), 2u);
+    a.write("A");
+    b.write("B");
+    a.commit();
+    b.commit();
+    EXPECT_EQ(read(target), "B");
+    EXPECT_EQ(s.names(), (std::vector<std::string>{"other.partial-1-abcdef.mp4", "v.mp4"}));
+}
+
+TEST(Hostile, AFullDiskKeepsTheOldFileAndSaysWhy) {
+    Sandbox s;
+    const auto target = s.work / "out.plf";
+    te::writeFileAtomically(target, "good");
+    rlimit old{};
+    ::getrlimit(RLIMIT_FSIZE, &old);
+    auto previous = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit small = old;
+    small.rlim_cur = 4096;
+    ::setrlimit(RLIMIT_FSIZE, &small);
+    const std::string e = errorOf([&] { te::writeFileAtomically(target, std::string(100000, 'x'), "ui.savefile"); });
+    ::setrlimit(RLIMIT_FSIZE, &old);
+    std::signal(SIGXFSZ, previous);
+    EXPECT_EQ(e, "ui.savefile: cannot write '" + target.string() + "': " + std::strerror(EFBIG));
+    EXPECT_EQ(read(target), "good");
+    EXPECT_EQ(s.names(), std::vector<std::string>{"out.plf"});
+}
+
+TEST(Hostile, SymlinksAreWrittenThroughAndDevicesInPlace) {
+    Sandbox s;
+    const auto real = s.put("real.txt", "old");
+    fs::create_symlink(real, s.work / "link.txt");
+    te::writeFileAtomically(s.work / "link.txt", "new");
+    EXPECT_TRUE(fs::is_symlink(s.work / "link.txt"));
+    EXPECT_EQ(read(real), "new");
+    te::writeFileAtomically("/dev/null", "discarded"); // not replaced by a regular file
+    struct stat st {};
+    ASSERT_EQ(::stat("/dev/null", &st), 0);
+    EXPECT_TRUE(S_ISCHR(st.st_mode));
+    EXPECT_THAT(errorOf([&] { te::writeFileAtomically(s.work, "x", "--output"); }),
+                HasSubstr("it is a directory"));
+}
