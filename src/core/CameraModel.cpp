@@ -76,21 +76,25 @@ int nestingDepth(std::string_view t) {
         }
         return deepest;
     }
+    // Per line: indentation, plus each block indicator ("- ", "? ", ": ")
+    // on it, since "a: - - - 1" nests as deep as indentation does.
     char quote = 0;
     bool lineStart = true, comment = false;
-    int indent = 0;
-    for (const char c : t) {
+    int indent = 0, indicators = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const char c = t[i];
         if (c == '\n') {
             lineStart = true;
             comment = false;
             indent = 0;
+            indicators = 0;
             quote = 0; // flow scalars spanning lines are rare; resync per line
             continue;
         }
         if (comment)
             continue;
-        if (lineStart && (c == ' ' || c == '\t' || c == '-' || c == '?')) {
-            deepest = std::max(deepest, depth + ++indent / 2);
+        if (lineStart && (c == ' ' || c == '\t')) {
+            ++indent;
             continue;
         }
         lineStart = false;
@@ -99,14 +103,19 @@ int nestingDepth(std::string_view t) {
                 quote = 0;
             continue;
         }
+        const bool blank = i + 1 >= t.size() || t[i + 1] == ' ' || t[i + 1] == '\t' ||
+                           t[i + 1] == '\n' || t[i + 1] == '\r';
         if (c == '"' || c == '\'')
             quote = c;
         else if (c == '#')
             comment = true;
         else if (c == '[' || c == '{')
-            deepest = std::max(deepest, ++depth + indent / 2);
+            ++depth;
         else if ((c == ']' || c == '}') && depth > 0)
             --depth;
+        else if ((c == '-' || c == '?' || c == ':') && blank)
+            ++indicators;
+        deepest = std::max(deepest, depth + indent / 2 + indicators);
     }
     return deepest;
 }
