@@ -13,8 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string_view mtl =
         cut == std::string_view::npos ? std::string_view() : all.substr(cut + 8);
     te::fuzz::writeInput("m.mtl", reinterpret_cast<const std::uint8_t*>(mtl.data()), mtl.size());
-    const auto file =
-        te::fuzz::writeInput("m.obj", reinterpret_cast<const std::uint8_t*>(obj.data()), obj.size());
+    const auto file = te::fuzz::writeInput(
+        "m.obj", reinterpret_cast<const std::uint8_t*>(obj.data()), obj.size());
     try {
         (void)te::ModelData::loadObj(file);
     } catch (const te::Error&) {

@@ -12,7 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto half = text.size() / 2;
     te::fuzz::writeInput("a.glsl", data + half, size - half);
     try {
-        const auto e = te::expandShader("m.frag", text.substr(0, half), te::fuzz::folder(), {"X 1"});
+        const auto e =
+            te::expandShader("m.frag", text.substr(0, half), te::fuzz::folder(), {"X 1"});
         (void)te::formatShaderLog(text, e);
     } catch (const te::Error&) {
     }

@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <cstdlib>
-
 #include <iostream>
 #include <memory>
 #include <opencv2/calib3d.hpp>
@@ -87,7 +86,8 @@ Command addCalibrateCommand(CLI::App& app) {
     cmd->add_option("--square", a->square,
                     "Square side in mm (default 25 for a chessboard, 40 for ChArUco)")
         ->check(kPositiveMm);
-    cmd->add_option("--marker", a->marker, "ChArUco marker side in mm")->capture_default_str()
+    cmd->add_option("--marker", a->marker, "ChArUco marker side in mm")
+        ->capture_default_str()
         ->check(kPositiveMm);
     cmd->add_option("--dictionary", a->dictionary, "ChArUco marker dictionary")
         ->capture_default_str();

@@ -8,7 +8,6 @@
 
 #include <cmath>
 #include <cstdlib>
-
 #include <iostream>
 #include <memory>
 #include <string>
@@ -74,8 +73,7 @@ Command addMarkersCommand(CLI::App& app) {
     cmd->add_option("--rows", a->rows, "Board: along y (default 7)");
     cmd->add_option("--separation", a->separation, "Grid board: gap between markers, mm")
         ->capture_default_str();
-    cmd->add_option("--square", a->square,
-                    "ChArUco / chessboard square side, mm (default 30 / 20)")
+    cmd->add_option("--square", a->square, "ChArUco / chessboard square side, mm (default 30 / 20)")
         ->check(kPositiveMm);
     cmd->add_option("--first-id", a->firstId, "Grid board: id of the top-left marker")
         ->capture_default_str();
@@ -89,7 +87,8 @@ Command addMarkersCommand(CLI::App& app) {
         ->capture_default_str();
     cmd->add_flag("--no-cut-marks", a->noCutMarks, "Leave out the cut marks");
     cmd->add_flag("--no-labels", a->noLabels, "Leave out the id under each marker");
-    cmd->add_option("--label-size", a->labelSize, "Text height, mm")->capture_default_str()
+    cmd->add_option("--label-size", a->labelSize, "Text height, mm")
+        ->capture_default_str()
         ->check(kPositiveMm);
     cmd->add_option("--dpi", a->dpi, "PNG resolution")->capture_default_str();
 

@@ -37,8 +37,7 @@ void collectImages(const CalibrationJob& job, Calibrator& cal) {
             "[" + std::to_string(i + 1) + "/" + std::to_string(files.size()) + "] " + name + ": ";
         // One bad file rejects that view, not the calibration (bounded, checked decode).
         cv::Mat img;
-        if (const std::string why = readImageFile(files[i], cv::IMREAD_COLOR, img);
-            !why.empty()) {
+        if (const std::string why = readImageFile(files[i], cv::IMREAD_COLOR, img); !why.empty()) {
             const auto& v = cal.addUnreadable(name, "cannot be read as an image: " + why);
             logInfo("calibrate: " + tag + viewLine(v));
             continue;

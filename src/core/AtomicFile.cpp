@@ -153,7 +153,8 @@ const std::filesystem::path& PendingFile::temp() {
     std::string path = (m_target.parent_path() / name).string();
     const int fd = ::mkstemps(path.data(), static_cast<int>(m_target.extension().string().size()));
     if (fd < 0)
-        fail(m_context, m_file, errnoText(errno) + "; check that the folder exists and is writable");
+        fail(m_context, m_file,
+             errnoText(errno) + "; check that the folder exists and is writable");
     // mkstemps makes it 0600; a finished file gets the usual 0666 & ~umask.
     const mode_t mask = ::umask(0);
     ::umask(mask);

@@ -1,15 +1,15 @@
 #include <algorithm>
 #include <cmath>
-#include <string_view>
 #include <initializer_list>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/persistence.hpp>
 #include <sstream>
+#include <string_view>
 #include <system_error>
-#include <thirdeye/core/Error.hpp>
-#include <thirdeye/core/Log.hpp>
 #include <thirdeye/core/CameraModel.hpp>
+#include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/InputFile.hpp>
+#include <thirdeye/core/Log.hpp>
 
 namespace te {
 namespace {
@@ -159,7 +159,8 @@ CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::
     cv::FileStorage fs;
     try {
         if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY))
-            throw Error(where + ": cannot be read as an OpenCV FileStorage file (XML, YAML or JSON)");
+            throw Error(where +
+                        ": cannot be read as an OpenCV FileStorage file (XML, YAML or JSON)");
     } catch (const cv::Exception& e) {
         throw Error(where + ": malformed calibration file (OpenCV: " + e.msg + ")");
     }

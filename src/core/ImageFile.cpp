@@ -162,8 +162,9 @@ std::string decodeImage(Bytes bytes, int flags, cv::Mat& out) {
         return "the file is empty (0 bytes)";
     const std::uint64_t cap = limits().imagePixels;
     const auto tooMany = [&](std::uint64_t w, std::uint64_t h) {
-        return "declares " + std::to_string(w) + "x" + std::to_string(h) + " pixels; the limit is " +
-               std::to_string(cap) + " pixels (raise it with THIRDEYE_MAX_IMAGE_PIXELS)";
+        return "declares " + std::to_string(w) + "x" + std::to_string(h) +
+               " pixels; the limit is " + std::to_string(cap) +
+               " pixels (raise it with THIRDEYE_MAX_IMAGE_PIXELS)";
     };
     const auto header = readImageHeader(bytes);
     if (header) {
@@ -189,7 +190,8 @@ std::string decodeImage(Bytes bytes, int flags, cv::Mat& out) {
     if (out.empty())
         return "it is not an image OpenCV can decode (corrupt, truncated or an unsupported format)";
     if (static_cast<std::uint64_t>(out.total()) > cap) {
-        const auto w = static_cast<std::uint64_t>(out.cols), h = static_cast<std::uint64_t>(out.rows);
+        const auto w = static_cast<std::uint64_t>(out.cols),
+                   h = static_cast<std::uint64_t>(out.rows);
         out.release();
         return tooMany(w, h);
     }

@@ -149,8 +149,8 @@ std::string percentDecode(std::string_view s) {
     return out;
 }
 
-std::filesystem::path resolveInside(const std::filesystem::path& folder,
-                                    std::string_view reference, bool decode) {
+std::filesystem::path resolveInside(const std::filesystem::path& folder, std::string_view reference,
+                                    bool decode) {
     const std::string shown(reference);
     const auto refuse = [&](const std::string& rule) {
         return Error("'" + shown + "' is refused: " + rule +
@@ -190,8 +190,7 @@ std::filesystem::path resolveInside(const std::filesystem::path& folder,
     // A symbolic link inside the folder must not lead out of it either.
     std::error_code ec1, ec2;
     const auto realBase = std::filesystem::weakly_canonical(std::filesystem::absolute(base), ec1);
-    const auto realFile =
-        std::filesystem::weakly_canonical(std::filesystem::absolute(joined), ec2);
+    const auto realFile = std::filesystem::weakly_canonical(std::filesystem::absolute(joined), ec2);
     if (ec1 || ec2 || !within(realBase, realFile))
         throw refuse("a symbolic link leads out of the folder");
     return joined;

@@ -1,11 +1,11 @@
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <glm/geometric.hpp>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <cmath>
-#include <cstdlib>
 #include <sstream>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/ImageFile.hpp>
@@ -147,8 +147,8 @@ void precheckObj(std::string_view text, const std::filesystem::path& file, const
     }
 }
 
-void requireFinite(const std::vector<tinyobj::real_t>& values, std::size_t per,
-                   const char* what, const std::filesystem::path& file) {
+void requireFinite(const std::vector<tinyobj::real_t>& values, std::size_t per, const char* what,
+                   const std::filesystem::path& file) {
     for (std::size_t i = 0; i < values.size(); ++i)
         if (!std::isfinite(values[i]))
             throw Error("model '" + file.string() + "': " + what + " " +

@@ -1,13 +1,13 @@
 // glTF 2.0 loading for ModelData (kept apart: tiny_gltf.h is a large header).
 #include <cstring>
 #include <functional>
-#include <optional>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/ImageFile.hpp>
 #include <thirdeye/core/InputFile.hpp>
@@ -25,8 +25,8 @@ bool decodeImage(tinygltf::Image* image, const int /*index*/, std::string* err,
                  std::string* /*warn*/, int /*reqWidth*/, int /*reqHeight*/,
                  const unsigned char* bytes, int size, void* /*user*/) {
     cv::Mat img;
-    const std::string why = te::decodeImage(
-        {bytes, size > 0 ? static_cast<std::size_t>(size) : 0u}, cv::IMREAD_COLOR, img);
+    const std::string why = te::decodeImage({bytes, size > 0 ? static_cast<std::size_t>(size) : 0u},
+                                            cv::IMREAD_COLOR, img);
     if (!why.empty()) {
         if (err)
             *err += "image '" + image->uri + "': " + why + "\n";
@@ -171,7 +171,8 @@ public:
         if (tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)) != components)
             fail("accessor " + std::to_string(index) + " has the wrong number of components");
         const auto [data, stride] = bytes(a, sizeof(float) * static_cast<std::size_t>(components));
-        std::vector<float> out(a.count * static_cast<std::size_t>(components)); // bounded by bytes()
+        std::vector<float> out(a.count *
+                               static_cast<std::size_t>(components)); // bounded by bytes()
         for (std::size_t i = 0; i < a.count; ++i)
             std::memcpy(&out[i * static_cast<std::size_t>(components)], data + i * stride,
                         sizeof(float) * static_cast<std::size_t>(components));

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
-#include <cstring>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -114,13 +114,14 @@ std::string repeat(const std::string& s, int n) {
 std::string gltf(const std::string& accessorCount, const std::string& nodes,
                  const std::string& bufferUri = {}) {
     const std::string uri =
-        bufferUri.empty()
-            ? "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"
-            : bufferUri;
+        bufferUri.empty() ? "data:application/"
+                            "octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"
+                          : bufferUri;
     return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":)" + nodes +
            R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)"
            R"("accessors":[{"bufferView":0,"componentType":5126,"count":)" +
-           accessorCount + R"(,"type":"VEC3"}],)"
+           accessorCount +
+           R"(,"type":"VEC3"}],)"
            R"("bufferViews":[{"buffer":0,"byteLength":36}],)"
            R"("buffers":[{"byteLength":36,"uri":")" +
            uri + R"("}]})";
@@ -160,9 +161,9 @@ TEST(Hostile, GltfAccessorCountsThatWrapAreCaught) {
         EXPECT_THAT(e, Not(HasSubstr("(no error)"))) << count;
     }
     // The honest file still loads.
-    EXPECT_EQ(te::ModelData::loadGltf(s.put("ok.gltf", gltf("3", R"([{"mesh":0}])")))
-                  .triangleCount(),
-              1u);
+    EXPECT_EQ(
+        te::ModelData::loadGltf(s.put("ok.gltf", gltf("3", R"([{"mesh":0}])"))).triangleCount(),
+        1u);
 }
 
 TEST(Hostile, GltfInstanceBombNamesTheBound) {
@@ -170,8 +171,8 @@ TEST(Hostile, GltfInstanceBombNamesTheBound) {
     // 60 levels, each node listing the next twice: 2^60 instances.
     std::string nodes = "[";
     for (int i = 0; i < 60; ++i)
-        nodes += R"({"mesh":0,"children":[)" + std::to_string(i + 1) + "," +
-                 std::to_string(i + 1) + "]},";
+        nodes += R"({"mesh":0,"children":[)" + std::to_string(i + 1) + "," + std::to_string(i + 1) +
+                 "]},";
     nodes += R"({"mesh":0}])";
     const auto f = s.put("bomb.gltf", gltf("3", nodes));
     EXPECT_THAT(errorOf([&] { te::ModelData::loadGltf(f); }),
@@ -239,7 +240,8 @@ TEST(Hostile, ConfigurationSizeIsCappedWithItsKey) {
     const auto f = s.put("big.plf", "# " + std::string(3000, 'x') + "\n");
     const Result r = cli("config check '" + f.string() + "'", "THIRDEYE_MAX_CONFIG_BYTES=1000");
     EXPECT_EQ(r.code, 1);
-    EXPECT_THAT(r.out, HasSubstr("the limit is 1000 bytes (raise it with THIRDEYE_MAX_CONFIG_BYTES)"));
+    EXPECT_THAT(r.out,
+                HasSubstr("the limit is 1000 bytes (raise it with THIRDEYE_MAX_CONFIG_BYTES)"));
 }
 
 TEST(Hostile, AByteOrderMarkIsAccepted) {
@@ -281,8 +283,9 @@ TEST(Hostile, TrackStopsOnSigtermAndKeepsItsOutputWhole) {
     const std::string cmd = "'" + std::string(THIRDEYE_CLI) +
                             "' track --frames 100000 --set input.size.width=160 --set "
                             "input.size.height=120 --output '" +
-                            out.string() + "' >/dev/null 2>&1 & pid=$!; sleep 3; kill -TERM $pid; "
-                                           "wait $pid; echo rc=$?";
+                            out.string() +
+                            "' >/dev/null 2>&1 & pid=$!; sleep 3; kill -TERM $pid; "
+                            "wait $pid; echo rc=$?";
     std::FILE* p = ::popen(cmd.c_str(), "r");
     ASSERT_TRUE(p);
     char buf[64] = {};
@@ -314,9 +317,10 @@ TEST(Hostile, GltfBufferUrisOutsideTheFolderAreRefused) {
     std::memcpy(&bin[12], &one, 4);
     std::memcpy(&bin[28], &one, 4);
     s.put("data/tri.bin", bin);
-    EXPECT_EQ(te::ModelData::loadGltf(s.put("in.gltf", gltf("3", R"([{"mesh":0}])", "data/tri.bin")))
-                  .triangleCount(),
-              1u);
+    EXPECT_EQ(
+        te::ModelData::loadGltf(s.put("in.gltf", gltf("3", R"([{"mesh":0}])", "data/tri.bin")))
+            .triangleCount(),
+        1u);
 }
 
 TEST(Hostile, ObjMtllibAndTexturesOutsideTheFolderAreRefused) {
@@ -359,8 +363,8 @@ TEST(Hostile, ResolveInsideChecksAfterDecoding) {
     Sandbox s;
     EXPECT_EQ(te::resolveInside(s.work, "a/b.png"), s.work / "a/b.png");
     EXPECT_EQ(te::resolveInside(s.work, "a%20b.png", true), s.work / "a b.png");
-    for (const std::string bad : {"..%2f..%2fetc%2fpasswd", "%2fetc%2fpasswd", "a%00b", "%zz",
-                                  "..\\..\\x", ""})
+    for (const std::string bad :
+         {"..%2f..%2fetc%2fpasswd", "%2fetc%2fpasswd", "a%00b", "%zz", "..\\..\\x", ""})
         EXPECT_THAT(errorOf([&] { te::resolveInside(s.work, bad, true); }), HasSubstr("is refused"))
             << bad;
     fs::create_symlink(s.root / "canary.txt", s.work / "link.txt");
@@ -404,7 +408,8 @@ TEST(Hostile, AFullDiskKeepsTheOldFileAndSaysWhy) {
     rlimit small = old;
     small.rlim_cur = 4096;
     ::setrlimit(RLIMIT_FSIZE, &small);
-    const std::string e = errorOf([&] { te::writeFileAtomically(target, std::string(100000, 'x'), "ui.savefile"); });
+    const std::string e =
+        errorOf([&] { te::writeFileAtomically(target, std::string(100000, 'x'), "ui.savefile"); });
     ::setrlimit(RLIMIT_FSIZE, &old);
     std::signal(SIGXFSZ, previous);
     EXPECT_EQ(e, "ui.savefile: cannot write '" + target.string() + "': " + std::strerror(EFBIG));

@@ -17,8 +17,9 @@
 //
 //   std::string text = te::readInputFile("camera.yml", te::limits().calibrationBytes,
 //                                        "THIRDEYE_MAX_CALIBRATION_BYTES");
-//   auto tex = te::resolveInside("models/duck", "textures/duck.png");   // models/duck/textures/duck.png
-//   te::resolveInside("models/duck", "../../etc/passwd");               // throws te::Error
+//   auto tex = te::resolveInside("models/duck", "textures/duck.png");   //
+//   models/duck/textures/duck.png te::resolveInside("models/duck", "../../etc/passwd"); // throws
+//   te::Error
 //
 // Errors are te::Error with the reason only ("is a character device, not a
 // regular file", "is 7.0 GiB; the limit is 16 MiB (raise it with
@@ -72,7 +73,7 @@ std::string percentDecode(std::string_view text);
 /// `decode` the reference is percent-decoded first (glTF URIs; every check is
 /// made after decoding). Otherwise throws te::Error whose message names the
 /// reference and the rule, never whether the file it points at exists.
-std::filesystem::path resolveInside(const std::filesystem::path& folder,
-                                    std::string_view reference, bool decode = false);
+std::filesystem::path resolveInside(const std::filesystem::path& folder, std::string_view reference,
+                                    bool decode = false);
 
 } // namespace te

@@ -57,8 +57,7 @@ ExpandedShader expandShader(const std::string& name, const std::string& text,
 
 /// One driver log line -> source line, column (may be empty) and message:
 /// Mesa "0:7(12): error: ...", ANGLE/Adreno "ERROR: 0:7: ...", NVIDIA "0(7) : error ...".
-bool parseShaderLogLine(std::string_view line, int& lineNo, std::string& column,
-                        std::string& text);
+bool parseShaderLogLine(std::string_view line, int& lineNo, std::string& column, std::string& text);
 
 /// A driver's compile log rewritten with file names, source lines and quotes.
 std::string formatShaderLog(const std::string& log, const ExpandedShader& source);

@@ -1,8 +1,8 @@
 // The shader preprocessor without a GL context: includes (once each, inside
 // the shader folder only), cycles, #version, driver log mapping.
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <thirdeye/core/Error.hpp>
