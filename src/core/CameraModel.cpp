@@ -134,8 +134,8 @@ CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::
     const std::string where = key + ": '" + file.string() + "'";
     std::error_code ec;
     if (!std::filesystem::exists(file, ec))
-        throw Error(where +
-                    ": no such file; give the path of an OpenCV calibration file "
+        throw Error(key + ": cannot open '" + file.string() +
+                    "': no such file; give the path of an OpenCV calibration file "
                     "(camera_matrix, distortion_coefficients) or leave " +
                     key + " empty to use a generic camera");
     if (std::filesystem::is_directory(file, ec))

@@ -193,6 +193,11 @@ ModelData ModelData::load(const std::filesystem::path& file) {
 
 ModelData ModelData::loadObj(const std::filesystem::path& file) {
     const Limits caps = limits();
+    {
+        std::error_code ec;
+        if (!std::filesystem::exists(file, ec))
+            throw Error("model '" + file.string() + "': no such file");
+    }
     std::string text;
     try {
         text = readInputFile(file, caps.modelBytes, "THIRDEYE_MAX_MODEL_BYTES");

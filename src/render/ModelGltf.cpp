@@ -251,6 +251,11 @@ private:
 
 ModelData ModelData::loadGltf(const std::filesystem::path& file) {
     const Limits caps = limits();
+    {
+        std::error_code ec;
+        if (!std::filesystem::exists(file, ec))
+            throw Error("model '" + file.string() + "': no such file");
+    }
     std::string bytes;
     try {
         bytes = readInputFile(file, caps.modelBytes, "THIRDEYE_MAX_MODEL_BYTES");
