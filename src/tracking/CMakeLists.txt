@@ -15,7 +15,7 @@ te_detector_backend(apriltag AprilTagBackend.cpp)
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/DetectorBackends.inc CONTENT "${_te_backend_list}")
 
 te_add_module(tracking
-  SOURCES CameraModel.cpp Pose.cpp PoseFilter.cpp TrackerOptions.cpp DetectorRegistry.cpp
+  SOURCES Pose.cpp PoseFilter.cpp TrackerOptions.cpp DetectorRegistry.cpp
           MarkerTracker.cpp VideoSearch.cpp BoardEstimation.cpp ${_te_backend_sources}
   PUBLIC_LIBS thirdeye::core thirdeye::markers thirdeye::input thirdeye::config
               opencv_aruco opencv_calib3d opencv_imgproc glm::glm

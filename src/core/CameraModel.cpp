@@ -1,12 +1,15 @@
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/persistence.hpp>
 #include <sstream>
+#include <string_view>
 #include <system_error>
+#include <thirdeye/core/CameraModel.hpp>
 #include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/InputFile.hpp>
 #include <thirdeye/core/Log.hpp>
-#include <thirdeye/tracking/CameraModel.hpp>
 
 namespace te {
 namespace {
@@ -47,6 +50,76 @@ cv::Mat readMatrix(const cv::FileNode& node, const std::string& what) {
     return m;
 }
 
+// The deepest nesting in a FileStorage text (XML elements; YAML/JSON flow
+// brackets plus block indentation), so that a file nested 100000 levels deep
+// is refused before OpenCV's recursive parser overflows the stack. Counts
+// generously: each leading space or '-' of a YAML line is one level.
+int nestingDepth(std::string_view t) {
+    const bool xml = t.find_first_not_of(" \t\r\n") != std::string_view::npos &&
+                     t[t.find_first_not_of(" \t\r\n")] == '<';
+    int depth = 0, deepest = 0;
+    if (xml) {
+        for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+            if (t[i] != '<')
+                continue;
+            const char c = t[i + 1];
+            if (c == '/')
+                --depth;
+            else if (c != '?' && c != '!') {
+                const std::size_t close = t.find('>', i);
+                if (close == std::string_view::npos)
+                    break;
+                if (t[close - 1] != '/')
+                    deepest = std::max(deepest, ++depth);
+                i = close;
+            }
+        }
+        return deepest;
+    }
+    // Per line: indentation, plus each block indicator ("- ", "? ", ": ")
+    // on it, since "a: - - - 1" nests as deep as indentation does.
+    char quote = 0;
+    bool lineStart = true, comment = false;
+    int indent = 0, indicators = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const char c = t[i];
+        if (c == '\n') {
+            lineStart = true;
+            comment = false;
+            indent = 0;
+            indicators = 0;
+            quote = 0; // flow scalars spanning lines are rare; resync per line
+            continue;
+        }
+        if (comment)
+            continue;
+        if (lineStart && (c == ' ' || c == '\t')) {
+            ++indent;
+            continue;
+        }
+        lineStart = false;
+        if (quote) {
+            if (c == quote)
+                quote = 0;
+            continue;
+        }
+        const bool blank = i + 1 >= t.size() || t[i + 1] == ' ' || t[i + 1] == '\t' ||
+                           t[i + 1] == '\n' || t[i + 1] == '\r';
+        if (c == '"' || c == '\'')
+            quote = c;
+        else if (c == '#')
+            comment = true;
+        else if (c == '[' || c == '{')
+            ++depth;
+        else if ((c == ']' || c == '}') && depth > 0)
+            --depth;
+        else if ((c == '-' || c == '?' || c == ':') && blank)
+            ++indicators;
+        deepest = std::max(deepest, depth + indent / 2 + indicators);
+    }
+    return deepest;
+}
+
 } // namespace
 
 CameraModel::CameraModel() : CameraModel(fromFieldOfView(60.0, {640, 480})) {}
@@ -61,17 +134,33 @@ CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::
     const std::string where = key + ": '" + file.string() + "'";
     std::error_code ec;
     if (!std::filesystem::exists(file, ec))
-        throw Error(where +
-                    ": no such file; give the path of an OpenCV calibration file "
+        throw Error(key + ": cannot open '" + file.string() +
+                    "': no such file; give the path of an OpenCV calibration file "
                     "(camera_matrix, distortion_coefficients) or leave " +
                     key + " empty to use a generic camera");
     if (std::filesystem::is_directory(file, ec))
         throw Error(where + ": is a directory, not a calibration file");
 
+    // Bounded before OpenCV sees it: size, then nesting depth.
+    const Limits caps = limits();
+    std::string text;
+    try {
+        text = readInputFile(file, caps.calibrationBytes, "THIRDEYE_MAX_CALIBRATION_BYTES");
+    } catch (const Error& e) {
+        throw Error(where + ": " + e.what());
+    }
+    if (text.empty())
+        throw Error(where + ": the file is empty");
+    if (const int depth = nestingDepth(text); depth > caps.calibrationDepth)
+        throw Error(where + ": nested " + std::to_string(depth) + " levels deep; a calibration " +
+                    "file nests at most " + std::to_string(caps.calibrationDepth) +
+                    " (is it a calibration file?)");
+
     cv::FileStorage fs;
     try {
-        if (!fs.open(file.string(), cv::FileStorage::READ))
-            throw Error(where + ": cannot be read as an OpenCV FileStorage file (XML or YAML)");
+        if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY))
+            throw Error(where +
+                        ": cannot be read as an OpenCV FileStorage file (XML, YAML or JSON)");
     } catch (const cv::Exception& e) {
         throw Error(where + ": malformed calibration file (OpenCV: " + e.msg + ")");
     }
