@@ -52,6 +52,12 @@ if(THIRDEYE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
+# The Python module (python/, docs/python.md); needs pybind11-dev and python3-numpy.
+option(THIRDEYE_PYTHON "Build the Python module thirdeye" ON)
+if(THIRDEYE_PYTHON)
+  add_subdirectory(python)
+endif()
+
 if(THIRDEYE_BUILD_FUZZERS AND EXISTS ${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
