@@ -182,6 +182,8 @@ cv::Mat arrayToMat(const py::array& a, const std::string& what) {
     if (channels < 1 || channels > 4)
         throw py::value_error(what + ": a 3-D array must have 1 to 4 channels (H x W x C), not " +
                               std::to_string(channels));
+    if (rows == 0 || cols == 0)
+        return cv::Mat();
     // Pixels must be contiguous within a row; rows may be strided (a crop).
     bool ok = (nd == 1 || a.strides(nd - 1) == 1) && (nd < 3 || a.strides(1) == channels);
     if (nd == 1)
@@ -197,8 +199,6 @@ cv::Mat arrayToMat(const py::array& a, const std::string& what) {
                               "(strides (" +
                               s + ")); pass numpy.ascontiguousarray(image)");
     }
-    if (rows == 0 || cols == 0)
-        return cv::Mat();
     auto* data = static_cast<std::uint8_t*>(const_cast<void*>(a.data()));
     return cv::Mat(rows, cols, CV_8UC(channels), data,
                    rows <= 1 ? std::size_t{cv::Mat::AUTO_STEP} : static_cast<std::size_t>(rowStep));

@@ -49,6 +49,9 @@ te::Frame frameFromArray(const py::array& array, const std::optional<std::string
     te::Frame f;
     f.origin = "numpy array";
     const auto nd = array.ndim();
+    if (nd < 1 || nd > 3)
+        throw py::value_error(what + ": the array must have 1, 2 or 3 dimensions, not " +
+                              std::to_string(nd));
     std::string name;
     if (format) {
         name = *format;
