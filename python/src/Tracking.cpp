@@ -255,7 +255,7 @@ marker -> OpenGL camera (use with Tracker.projection_matrix()).
         .def(
             "track",
             [](PyTracker& t, const py::object& image, std::optional<std::string> format,
-               std::optional<std::pair<int, int>> size) {
+               std::optional<std::pair<int, int>> size, std::optional<double> time) {
                 te::Frame f;
                 if (py::isinstance<te::Frame>(image)) {
                     if (format || size)
@@ -269,6 +269,8 @@ marker -> OpenGL camera (use with Tracker.projection_matrix()).
                         "Tracker.track: image must be a numpy.ndarray or a thirdeye.Frame, not " +
                         py::str(py::type::of(image).attr("__name__")).cast<std::string>());
                 }
+                if (time)
+                    f.mediaTime = *time;
                 const bool isArray = !py::isinstance<te::Frame>(image);
                 te::TrackingResult result;
                 {
@@ -288,13 +290,16 @@ marker -> OpenGL camera (use with Tracker.projection_matrix()).
                 return result;
             },
             py::arg("image"), py::arg("format") = py::none(), py::arg("size") = py::none(),
+            py::kw_only(), py::arg("time") = py::none(),
             R"doc(Finds the markers in `image` and returns a TrackingResult.
 
 `image`: a uint8 NumPy array (HxW grey; HxWx3 BGR, or RGB with format="rgb";
 HxWx4 BGRA/RGBA; NV21/NV12/I420 as (H*3/2)xW, or flat with size=(w, h)) or a
 thirdeye.Frame. The array is read in place: TypeError for another dtype,
 ValueError for a shape that does not fit the format or pixels that are not
-contiguous within a row.)doc")
+contiguous within a row. `time`: the frame's time in the stream, seconds
+(the pose filter's clock; a Frame's media_time; for arrays without it the
+filter assumes tracker.filter.rate frames per second).)doc")
         .def(
             "projection_matrix",
             [](const PyTracker& t) { return glmToArray(t.tracker->projectionMatrix()); },

@@ -162,7 +162,8 @@ def test_results_identical_to_the_cpp_tracker():
     tracker = thirdeye.Tracker(camera=src.camera, filter_enabled=True)
     lines = []
     for frame in src:
-        r = tracker.track(frame.image)  # the array, not the Frame: the zero-copy path
+        # The array, not the Frame: the zero-copy path; time: the pose filter's clock.
+        r = tracker.track(frame.image, time=frame.media_time)
         lines.append(f"frame {r.frame_index} markers {len(r.markers)} board {int(r.board.found)}")
         lines += [fmt_line(m) for m in r.markers]
     assert sum(1 for ln in lines if not ln.startswith("frame")) >= n
