@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <thirdeye/core/CameraIntrinsics.hpp>
 #include <thirdeye/input/InputOptions.hpp>
-#include <thirdeye/tracking/CameraModel.hpp>
+#include <thirdeye/core/CameraModel.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
 
 namespace tepy {

@@ -6,7 +6,7 @@
 #include <chrono>
 #include <mutex>
 #include <thirdeye/input/Frame.hpp>
-#include <thirdeye/tracking/CameraModel.hpp>
+#include <thirdeye/core/CameraModel.hpp>
 #include <thirdeye/tracking/Tracker.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
 

@@ -14,7 +14,7 @@
 
 #include <opencv2/core.hpp>
 #include <string>
-#include <thirdeye/tracking/CameraModel.hpp>
+#include <thirdeye/core/CameraModel.hpp>
 #include <thirdeye/tracking/MarkerInfo.hpp>
 
 namespace te {

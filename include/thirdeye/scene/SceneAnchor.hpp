@@ -15,7 +15,7 @@
 #include <optional>
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/markers/Board.hpp>
-#include <thirdeye/tracking/CameraModel.hpp>
+#include <thirdeye/core/CameraModel.hpp>
 #include <thirdeye/tracking/MarkerInfo.hpp>
 #include <vector>
 

@@ -21,7 +21,7 @@
 #include <glm/mat4x4.hpp>
 #include <memory>
 #include <thirdeye/input/Frame.hpp>
-#include <thirdeye/tracking/CameraModel.hpp>
+#include <thirdeye/core/CameraModel.hpp>
 #include <thirdeye/tracking/MarkerDetector.hpp>
 #include <thirdeye/tracking/MarkerInfo.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>

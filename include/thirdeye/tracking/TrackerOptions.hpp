@@ -21,7 +21,7 @@
 #include <thirdeye/config/Schema.hpp>
 #include <thirdeye/core/EnumNames.hpp>
 #include <thirdeye/markers/Board.hpp>
-#include <thirdeye/tracking/CameraModel.hpp>
+#include <thirdeye/core/CameraModel.hpp>
 #include <thirdeye/tracking/PoseFilter.hpp>
 #include <vector>
 

@@ -13,7 +13,7 @@
 #include <thirdeye/render/Background.hpp>
 #include <thirdeye/render/Framebuffer.hpp>
 #include <thirdeye/render/GlState.hpp>
-#include <thirdeye/tracking/CameraModel.hpp>
+#include <thirdeye/core/CameraModel.hpp>
 
 namespace te::test {
 

@@ -12,7 +12,7 @@
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
 #ifdef TE_HAVE_TRACKING
-#include <thirdeye/tracking/CameraModel.hpp>
+#include <thirdeye/core/CameraModel.hpp>
 #endif
 
 #include <algorithm>

@@ -13,7 +13,7 @@
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
-#include <thirdeye/calib/MarkerFamily.hpp>
+#include <thirdeye/markers/MarkerFamily.hpp>
 #include <thirdeye/calib/SheetLayout.hpp>
 #include <thirdeye/calib/SheetWriter.hpp>
 #include <thirdeye/core/Error.hpp>

@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
-#include <thirdeye/tracking/CameraModel.hpp>
+#include <thirdeye/core/CameraModel.hpp>
 
 namespace te {
 namespace {
