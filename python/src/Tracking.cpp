@@ -319,7 +319,7 @@ filter assumes tracker.filter.rate frames per second).)doc")
             "The configuration in use: input and tracker groups, defaults filled (a copy).")
         .def_property_readonly(
             "backend",
-            [](const PyTracker& t) { return std::string(te::toString(t.options.backend)); })
+            [](const PyTracker& t) { return t.options.backend; })
         .def_property_readonly(
             "last_track_seconds", [](const PyTracker& t) { return t.lastSeconds; },
             "Seconds the C++ tracker took in the last track() call, measured inside it "

@@ -19,6 +19,6 @@ te_add_module(render
     Texture.cpp TextureStreamer.cpp Framebuffer.cpp Background.cpp
     MeshData.cpp Mesh.cpp ModelData.cpp ModelGltf.cpp Model.cpp
     RenderOptions.cpp
-  PUBLIC_LIBS thirdeye::core thirdeye::config opencv_core glm::glm
+  PUBLIC_LIBS thirdeye::core thirdeye::config thirdeye::input opencv_core glm::glm
   PRIVATE_LIBS PkgConfig::epoxy opencv_imgproc opencv_imgcodecs
                tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)

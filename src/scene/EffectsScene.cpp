@@ -1,3 +1,4 @@
+#include <glm/trigonometric.hpp>
 #include <thirdeye/app/App.hpp>
 #include <thirdeye/config/Binder.hpp>
 #include <thirdeye/effects/EffectsOptions.hpp>

@@ -9,8 +9,10 @@
 //   pass.draw(object.model, object.transform(placement, turn));
 #pragma once
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
 #include <thirdeye/config/ParameterList.hpp>
+#include <thirdeye/effects/gl/ShadowMap.hpp> // worldBounds
 #include <thirdeye/render/Model.hpp>
 #include <vector>
 
