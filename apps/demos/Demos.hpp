@@ -6,6 +6,7 @@
 // so adding a demo touches no shared file.
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -30,5 +31,20 @@ DemoInfo find(std::string_view name);
 /// framework's parameters and those of the feature modules the demos use
 /// (the effects).
 Schema documentedSchema();
+
+/// Every key the demo `name` accepts (framework, effects it uses, its own):
+/// the schema `thirdeye run` validates its configuration against. Throws
+/// te::Error for an unknown name, like find().
+Schema schemaOf(std::string_view name);
+
+/// The demo a configuration runs: the `demo` key of the files merged in
+/// order, then of the `path=value` overrides (later wins), read without a
+/// schema; the `demo` default ("model") when none names one.
+std::string demoNamedIn(const std::vector<std::filesystem::path>& files,
+                        const std::vector<std::string>& overrides);
+
+/// docs/configuration.md (`thirdeye config --markdown`): documentedSchema()'s
+/// reference, then for each demo the keys it adds, with that demo's defaults.
+std::string referenceMarkdown();
 
 } // namespace te::demos

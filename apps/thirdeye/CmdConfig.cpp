@@ -1,15 +1,18 @@
 // thirdeye config: the configuration from the command line.
-//   thirdeye config --defaults               every parameter, default and doc, as .plf
-//   thirdeye config --markdown               the reference (docs/configuration.md)
+//   thirdeye config --defaults [--demo NAME] every parameter, default and doc, as .plf
+//   thirdeye config --markdown [--demo NAME] the reference (docs/configuration.md)
 //   thirdeye config check a.plf b.plf --set input.mode=video
-//                                            merge, validate, print the result
+//                                            merge, validate against the schema of the
+//                                            demo the files name, print the result
+// Without --demo, --defaults and --markdown cover the framework and the
+// effects (and --markdown every demo's own keys); with it, that demo's schema.
 #include "Command.hpp"
 
+#include <Demos.hpp>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
-#include <Demos.hpp>
 #include <thirdeye/app/Parameters.hpp>
 #include <thirdeye/config/Schema.hpp>
 #include <vector>
@@ -21,6 +24,7 @@ namespace {
 struct ConfigArgs {
     bool defaults = false;
     bool markdown = false;
+    std::string demo;
     std::vector<std::string> files;
     std::vector<std::string> overrides;
 };
@@ -38,6 +42,9 @@ Command addConfigCommand(CLI::App& app) {
         "--markdown", args->markdown,
         "Print the Markdown parameter reference (make docs writes it to docs/configuration.md)");
     defaults->excludes(markdown);
+    cmd->add_option("--demo", args->demo,
+                    "Use this demo's schema (its own keys too); `config check` otherwise reads "
+                    "the files' `demo` key (`thirdeye run --list-demos`)");
 
     CLI::App* check = cmd->add_subcommand(
         "check", "Validate .plf files against the schema (merged in order, later wins, then "
@@ -49,23 +56,34 @@ Command addConfigCommand(CLI::App& app) {
                      "input.mode=video (repeatable)")
         ->type_name("PATH=VALUE")
         ->allow_extra_args(false);
+    check->add_option("--demo", args->demo,
+                      "Validate against this demo's schema instead of the one the files' "
+                      "`demo` key names (as `thirdeye run --demo`)");
     cmd->require_subcommand(0, 1);
 
     return {cmd, [cmd, check, args]() -> int {
-                const Schema schema = demos::documentedSchema();
-                if (args->defaults) {
-                    std::cout << schema.defaultsText();
-                    return 0;
-                }
-                if (args->markdown) {
-                    std::cout << schema.markdown();
+                if (args->defaults || args->markdown) {
+                    const Schema schema = args->demo.empty() ? demos::documentedSchema()
+                                                             : demos::schemaOf(args->demo);
+                    if (args->defaults)
+                        std::cout << schema.defaultsText();
+                    else
+                        std::cout << (args->demo.empty() ? demos::referenceMarkdown()
+                                                         : schema.markdown());
                     return 0;
                 }
                 if (check->parsed()) {
                     const std::vector<std::filesystem::path> files(args->files.begin(),
                                                                    args->files.end());
-                    const ParameterList pl = loadConfiguration(schema, files, args->overrides);
-                    std::cout << "# Valid: ";
+                    // The demo decides the schema: the same one `thirdeye run`
+                    // would validate these files against.
+                    std::vector<std::string> overrides = args->overrides;
+                    if (!args->demo.empty())
+                        overrides.push_back("demo=" + args->demo);
+                    const std::string demo = demos::demoNamedIn(files, overrides);
+                    const Schema schema = demos::schemaOf(demo);
+                    const ParameterList pl = loadConfiguration(schema, files, overrides);
+                    std::cout << "# Valid for demo '" << demo << "': ";
                     if (files.empty())
                         std::cout << "(no files)";
                     for (std::size_t i = 0; i < files.size(); ++i)

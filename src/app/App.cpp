@@ -1,10 +1,10 @@
+#include "AppState.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <opencv2/imgproc.hpp>
-#include "AppState.hpp"
-
 #include <thirdeye/app/App.hpp>
 #include <thirdeye/app/Parameters.hpp>
 #include <thirdeye/core/Error.hpp>
@@ -91,15 +91,20 @@ cv::Size App::targetSize() const {
     return d->target ? d->target->size() : cv::Size();
 }
 
-void App::configure() {
-    d->schema = frameworkSchema();
+Schema App::declaredSchema() {
+    Schema s = frameworkSchema();
     // The input and tracker groups belong in frameworkSchema() (Parameters.cpp);
     // until their modules are listed there, the app adds them itself.
-    if (!d->schema.find("input.mode"))
-        declareInputParameters(d->schema);
-    if (!d->schema.find("tracker.backend"))
-        declareTrackerParameters(d->schema);
-    declareParameters(d->schema);
+    if (!s.find("input.mode"))
+        declareInputParameters(s);
+    if (!s.find("tracker.backend"))
+        declareTrackerParameters(s);
+    declareParameters(s);
+    return s;
+}
+
+void App::configure() {
+    d->schema = declaredSchema();
     d->config = loadConfiguration(d->schema, d->args.configFiles, d->args.allOverrides());
     d->options = appOptions(d->config);
     d->render = te::renderOptions(d->config);
@@ -318,7 +323,8 @@ bool App::step() {
     if (d->context->isWindow() && now - d->titleTime > 1.0) {
         char title[64];
         std::snprintf(title, sizeof title, " - %.1f fps", d->fps);
-        d->context->setTitle(d->options.context.window.title + title + (d->paused ? " (paused)" : ""));
+        d->context->setTitle(d->options.context.window.title + title +
+                             (d->paused ? " (paused)" : ""));
         d->titleTime = now;
     }
     return true;
@@ -374,7 +380,7 @@ void App::present() {
         gl::clear({0, 0, 0, 1}, false);
         const cv::Size s = d->target->size();
         d->target->blitTo(nullptr, {0, 0, s.width, s.height},
-                         Background::fitRect(s, fb, FitMode::Fit), true);
+                          Background::fitRect(s, fb, FitMode::Fit), true);
     }
     d->context->swapBuffers();
 }

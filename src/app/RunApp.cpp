@@ -1,5 +1,6 @@
 // runApp(): the main() of every ThirdEye program — argument parsing, Ctrl-C,
-// error printing.
+// error printing, and --defaults / --check (the program's own schema, so a
+// program's keys can be listed and its files checked without running it).
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
@@ -47,7 +48,15 @@ int runApp(App& app, int argc, char** argv) {
     std::vector<std::string> files;
     std::int64_t frames = 0;
     std::string output;
+    bool defaults = false, check = false;
     cli.add_option("config", files, "Configuration files (.plf), merged in order");
+    auto* defaultsOpt = cli.add_flag(
+        "--defaults", defaults,
+        "Print every parameter this program accepts with its default and doc (as .plf), exit");
+    cli.add_flag("--check", check,
+                 "Validate the configuration (files, --set and the flags), print it merged with "
+                 "each value's origin, exit")
+        ->excludes(defaultsOpt);
     cli.add_option("--set", args.overrides, "Override a parameter: path=value (repeatable)")
         ->type_name("PATH=VALUE");
     auto* framesOpt =
@@ -66,6 +75,29 @@ int runApp(App& app, int argc, char** argv) {
         args.frames = frames;
     if (outputOpt->count())
         args.output = output;
+    if (defaults || check) {
+        // Only the schema and the files: no window, no input opened.
+        try {
+            const Schema schema = app.declaredSchema();
+            if (defaults) {
+                std::cout << schema.defaultsText();
+                return 0;
+            }
+            const ParameterList pl =
+                loadConfiguration(schema, args.configFiles, args.allOverrides());
+            std::cout << "# Valid: ";
+            if (files.empty())
+                std::cout << "(no files)";
+            for (std::size_t i = 0; i < files.size(); ++i)
+                std::cout << (i ? ", " : "") << files[i];
+            std::cout << ". Merged configuration, each value with its origin:\n";
+            pl.printAll(std::cout);
+            return 0;
+        } catch (const Error& e) {
+            std::cerr << program << ": error: " << e.what() << '\n';
+            return 1;
+        }
+    }
     return runApp(app, args, program);
 }
 

@@ -95,7 +95,12 @@ public:
     std::int64_t framesRendered() const;
 
     const ParameterList& config() const;
+    /// The schema in use (after setup()).
     const Schema& schema() const;
+    /// Every key this app accepts — the framework's and its
+    /// declareParameters() — without reading any configuration: what
+    /// `--defaults` and `--check` (runApp) and `thirdeye config` use.
+    Schema declaredSchema();
     const AppOptions& options() const;
     Stats& stats();
     /// The last rendered frame as BGR (read back from the render target).
@@ -179,7 +184,9 @@ private:
 /// The usual main(): parses `[config.plf...] [--set k=v]... [--frames N]
 /// [--headless] [--output file]`, runs `app` with Ctrl-C ending the run
 /// cleanly, prints a te::Error as "<program>: error: ..." and returns the
-/// exit code (0, 1 on errors, 2 on bad arguments).
+/// exit code (0, 1 on errors, 2 on bad arguments). `--defaults` prints the
+/// app's declaredSchema() as .plf and `--check` validates the configuration
+/// and prints it merged, both without running the app.
 int runApp(App& app, int argc, char** argv);
 /// The same with arguments already parsed (thirdeye run).
 int runApp(App& app, const AppArguments& args, const std::string& program);

@@ -1,11 +1,11 @@
 // `thirdeye config`: --defaults, --markdown and check, through the real binary.
+#include <Demos.hpp>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#include <Demos.hpp>
 
 namespace {
 
@@ -48,7 +48,7 @@ TEST(ConfigCommand, DefaultsPrintsTheSchemaDefaults) {
 TEST(ConfigCommand, MarkdownPrintsTheReference) {
     const Result r = run("config --markdown");
     EXPECT_EQ(r.code, 0);
-    EXPECT_EQ(r.out, te::demos::documentedSchema().markdown());
+    EXPECT_EQ(r.out, te::demos::referenceMarkdown());
 }
 
 TEST(ConfigCommand, CheckPrintsMergedConfiguration) {

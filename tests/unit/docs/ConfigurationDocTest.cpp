@@ -1,9 +1,9 @@
 // docs/configuration.md is generated from the schema; this fails when a
 // component's parameters changed and the file was not regenerated.
+#include <Demos.hpp>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sstream>
-#include <Demos.hpp>
 #include <thirdeye/config/ParameterList.hpp>
 
 namespace {
@@ -31,7 +31,7 @@ TEST(ConfigurationDoc, IsUpToDate) {
     ASSERT_TRUE(in) << path << " is missing: run `make docs` and commit it";
     std::stringstream committed;
     committed << in.rdbuf();
-    const std::string generated = te::demos::documentedSchema().markdown();
+    const std::string generated = te::demos::referenceMarkdown();
     EXPECT_TRUE(committed.str() == generated)
         << "docs/configuration.md is out of date with the declared parameters: run `make docs` "
            "and commit the result.\n"
