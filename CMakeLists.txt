@@ -10,6 +10,8 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(THIRDEYE_WERROR "Treat compiler warnings as errors (CI sets this)" OFF)
 option(THIRDEYE_BUILD_TESTS "Build the tests" ON)
 option(THIRDEYE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(THIRDEYE_BUILD_APPS "Build the thirdeye program and the demos" ON)
+option(BUILD_SHARED_LIBS "Build the modules as shared libraries (default: static)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -19,8 +21,14 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 # Before any module: te_add_module() writes CMAKE_INSTALL_INCLUDEDIR into the
 # exported include path, and it is empty until GNUInstallDirs defines it.
 include(GNUInstallDirs)
+if(BUILD_SHARED_LIBS)
+  # Installed programs find the libraries beside them, wherever the prefix is.
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 include(ThirdEyeDependencies)
 include(ThirdEyeModule)
+# <thirdeye/core/Version.hpp>: THIRDEYE_VERSION_* from project(VERSION).
+configure_file(cmake/Version.hpp.in ${PROJECT_BINARY_DIR}/include/thirdeye/core/Version.hpp @ONLY)
 
 # Every module lives in src/<module>/ with its own CMakeLists.txt calling
 # te_add_module(); adding a module is adding a folder.
@@ -37,7 +45,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/shaders/CMakeLists.txt)
 endif()
 te_finish_modules()  # umbrella thirdeye::thirdeye
 
-if(EXISTS ${PROJECT_SOURCE_DIR}/apps/CMakeLists.txt)
+if(THIRDEYE_BUILD_APPS AND EXISTS ${PROJECT_SOURCE_DIR}/apps/CMakeLists.txt)
   add_subdirectory(apps)
 endif()
 

@@ -18,6 +18,8 @@ target_include_directories(te_demos PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE $
 target_link_libraries(te_demos PUBLIC thirdeye::app PRIVATE opencv_imgproc)
 target_link_libraries(te_demos PRIVATE thirdeye::effects thirdeye::ui opencv_calib3d)
 te_set_warnings(te_demos)
+# demos::findConfig(): `thirdeye run model` from the build tree too.
+target_compile_definitions(te_demos PRIVATE THIRDEYE_SOURCE_CONFIGS="${PROJECT_SOURCE_DIR}/configs")
 # `thirdeye run` (apps/thirdeye/CmdRun.cpp) needs the registry.
 target_link_libraries(thirdeye PRIVATE te_demos)
 
@@ -34,4 +36,19 @@ if(EXISTS ${_te_doc})
   file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hello.cpp CONTENT "${CMAKE_MATCH_1}")
   te_add_executable(thirdeye-demo-hello SOURCES ${CMAKE_CURRENT_BINARY_DIR}/hello.cpp
     LIBS thirdeye::thirdeye)
+endif()
+
+# docs/tracking.md's "In code" program, compiled from the page the same way;
+# it links only the tracking component, as the page says.
+set(_te_doc ${PROJECT_SOURCE_DIR}/docs/tracking.md)
+if(EXISTS ${_te_doc})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_te_doc})
+  file(READ ${_te_doc} _te_doc_text)
+  string(REGEX MATCH "<!-- example: track-image.cpp -->[\r\n]+```cpp[\r\n]+(.*)```[\r\n]+<!-- end example -->" _m "${_te_doc_text}")
+  if(NOT CMAKE_MATCH_1)
+    message(FATAL_ERROR "docs/tracking.md: the track-image.cpp example block is missing")
+  endif()
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/track-image.cpp CONTENT "${CMAKE_MATCH_1}")
+  te_add_executable(thirdeye-doc-track-image SOURCES ${CMAKE_CURRENT_BINARY_DIR}/track-image.cpp
+    LIBS thirdeye::tracking opencv_imgcodecs)
 endif()

@@ -1,6 +1,7 @@
 #include "Demos.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <thirdeye/app/Parameters.hpp>
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/core/Error.hpp>
@@ -53,6 +54,27 @@ std::string demoNamedIn(const std::vector<std::filesystem::path>& files,
     const std::string fallback = framework.find("demo")->defaultValue.asString();
     return raw.has("demo") && !raw.isGroup("demo") ? raw.get<std::string>("demo", fallback)
                                                    : fallback;
+}
+
+std::filesystem::path findConfig(const std::string& arg) {
+    namespace fs = std::filesystem;
+    const fs::path given(arg);
+    std::error_code ec;
+    if (fs::is_regular_file(given, ec) || given.has_parent_path() ||
+        (given.has_extension() && given.extension() != ".plf"))
+        return given;
+    const fs::path file = given.stem().string() + ".plf";
+    std::vector<fs::path> dirs;
+    if (const char* env = std::getenv("THIRDEYE_CONFIGS"))
+        dirs.emplace_back(env);
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec)
+        dirs.push_back(exe.parent_path().parent_path() / "share" / "thirdeye" / "configs");
+    dirs.emplace_back(fs::path(THIRDEYE_SOURCE_CONFIGS));
+    for (const auto& dir : dirs)
+        if (fs::is_regular_file(dir / file, ec))
+            return dir / file;
+    return given;
 }
 
 namespace {

@@ -43,6 +43,13 @@ Schema schemaOf(std::string_view name);
 std::string demoNamedIn(const std::vector<std::filesystem::path>& files,
                         const std::vector<std::string>& overrides);
 
+/// Where `thirdeye run NAME` finds a demo's configuration: `arg` itself when
+/// it is a file, else for a bare name (`model`, `model.plf`) the file
+/// NAME.plf in $THIRDEYE_CONFIGS, beside the program in
+/// ../share/thirdeye/configs (an installed thirdeye), or in the source tree's
+/// configs/; `arg` unchanged when none has it (the loader reports it).
+std::filesystem::path findConfig(const std::string& arg);
+
 /// docs/configuration.md (`thirdeye config --markdown`): documentedSchema()'s
 /// reference, then for each demo the keys it adds, with that demo's defaults.
 std::string referenceMarkdown();

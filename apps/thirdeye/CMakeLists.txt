@@ -17,3 +17,4 @@ te_add_executable(thirdeye SOURCES main.cpp ${_te_cmd_sources}
   LIBS thirdeye::thirdeye te_bench_harness CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(thirdeye PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 install(TARGETS thirdeye RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set_property(GLOBAL APPEND PROPERTY TE_INSTALLED_PROGRAMS thirdeye) # stripped on install

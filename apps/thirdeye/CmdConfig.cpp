@@ -73,8 +73,9 @@ Command addConfigCommand(CLI::App& app) {
                     return 0;
                 }
                 if (check->parsed()) {
-                    const std::vector<std::filesystem::path> files(args->files.begin(),
-                                                                   args->files.end());
+                    std::vector<std::filesystem::path> files;
+                    for (const auto& f : args->files) // `config check shadow`: its .plf
+                        files.push_back(demos::findConfig(f));
                     // The demo decides the schema: the same one `thirdeye run`
                     // would validate these files against.
                     std::vector<std::string> overrides = args->overrides;

@@ -1,6 +1,6 @@
 // thirdeye run: runs a demo (the `demo` key of the configuration) on the
 // configured input, in a window or headless, optionally writing files.
-//   thirdeye run configs/model.plf
+//   thirdeye run configs/model.plf      (or `thirdeye run model`: demos::findConfig)
 //   thirdeye run configs/model.plf --headless --frames 90 --output out/demo.mp4
 //   thirdeye run --list-demos
 #include "Command.hpp"
@@ -57,7 +57,8 @@ Command addRunCommand(CLI::App& app) {
                     return 0;
                 }
                 AppArguments args;
-                args.configFiles.assign(a->files.begin(), a->files.end());
+                for (const auto& f : a->files) // `thirdeye run model`: configs/model.plf
+                    args.configFiles.push_back(demos::findConfig(f));
                 args.overrides = a->overrides;
                 if (!a->demo.empty())
                     args.overrides.push_back("demo=" + a->demo);
