@@ -12,8 +12,12 @@
 // column-major, marker -> OpenGL camera), "reprojectionError",
 // "ambiguous"}], "board": {...} or null}. Conventions: docs/tracking.md.
 // --output writes to a temporary file renamed into place when complete.
+// Progress goes to stderr while it is a terminal; --quiet drops it and the
+// summary; --summary-json FILE writes the summary as one JSON object
+// (fields in docs/tracking.md, "Scripting").
 #include "Command.hpp"
 
+#include <Demos.hpp>
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -27,7 +31,6 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <Demos.hpp>
 #include <thirdeye/app/Parameters.hpp>
 #include <thirdeye/config/Schema.hpp>
 #include <thirdeye/core/AtomicFile.hpp>
@@ -36,6 +39,7 @@
 #include <thirdeye/core/Stats.hpp>
 #include <thirdeye/input/InputOptions.hpp>
 #include <thirdeye/tracking/Tracker.hpp>
+#include <unistd.h>
 
 namespace te::cli {
 
@@ -46,6 +50,8 @@ struct TrackArgs {
     std::vector<std::string> overrides;
     std::int64_t frames = 0;
     std::string output;
+    std::string summaryJson;
+    bool quiet = false;
 };
 
 std::atomic<bool> g_stop{false};
@@ -181,13 +187,54 @@ private:
     std::ofstream m_out;
 };
 
+// --summary-json: what the stderr summary says, for scripts. The field names
+// are documented in docs/tracking.md and kept stable.
+void writeSummaryJson(const std::string& path, const std::string& source, const char* backend,
+                      std::int64_t frames, std::int64_t withMarkers,
+                      std::optional<std::int64_t> boardFound,
+                      const std::map<int, std::int64_t>& seen, const Stats& stats,
+                      const std::string& output) {
+    nlohmann::json ids = nlohmann::json::array();
+    for (const auto& [id, n] : seen)
+        ids.push_back(
+            {{"id", id},
+             {"frames", n},
+             {"rate", frames ? static_cast<double>(n) / static_cast<double>(frames) : 0.0}});
+    nlohmann::json stages = nlohmann::json::array();
+    for (const auto& s : stats.summary())
+        stages.push_back({{"name", s.name},
+                          {"frames", s.count},
+                          {"medianMs", s.median},
+                          {"p95Ms", s.p95},
+                          {"meanMs", s.mean}});
+    nlohmann::json j = {
+        {"source", source},
+        {"backend", backend},
+        {"frames", frames},
+        {"framesWithMarkers", withMarkers},
+        {"framesWithBoard", boardFound ? nlohmann::json(*boardFound) : nlohmann::json()},
+        {"ids", ids},
+        {"stages", stages},
+        {"output", output.empty() ? nlohmann::json() : nlohmann::json(output)}};
+    PendingFile file(path, "--summary-json");
+    {
+        std::ofstream f(file.temp());
+        f << j.dump(2) << '\n';
+        if (!f)
+            throw Error("--summary-json: cannot write '" + path + "': " + std::strerror(errno) +
+                        " (does the folder exist?)");
+    }
+    file.commit();
+}
+
 int runTrack(const TrackArgs& a) {
     std::vector<std::filesystem::path> configs;
     std::vector<std::string> overrides;
     classify(a.inputs, configs, overrides);
     overrides.insert(overrides.end(), a.overrides.begin(), a.overrides.end());
 
-    Schema schema = demos::documentedSchema();
+    // A file naming a demo may hold that demo's keys (scene.*): its schema.
+    Schema schema = demos::schemaOf(demos::demoNamedIn(configs, overrides));
     if (!schema.find("input.mode"))
         declareInputParameters(schema);
     if (!schema.find("tracker.backend"))
@@ -212,6 +259,27 @@ int runTrack(const TrackArgs& a) {
     const auto poseStage = stats.stage("  pose, filter, board");
     std::map<int, std::int64_t> seen; // id -> frames it was found in
     std::int64_t frames = 0, withMarkers = 0, boardFound = 0;
+
+    // Progress on a terminal only (never into a pipe or a log), at most 4 times a second.
+    const bool progress = !a.quiet && ::isatty(STDERR_FILENO);
+    const double started = nowSeconds();
+    double lastProgress = 0;
+    auto showProgress = [&](bool done) {
+        const double now = nowSeconds();
+        if (!progress || (!done && now - lastProgress < 0.25))
+            return;
+        lastProgress = now;
+        char line[160];
+        const double fps = static_cast<double>(frames) / std::max(1e-9, now - started);
+        if (info.frameCount > 0)
+            std::snprintf(line, sizeof line, "\rthirdeye track: frame %lld/%lld, %.1f fps",
+                          static_cast<long long>(frames), static_cast<long long>(info.frameCount),
+                          fps);
+        else
+            std::snprintf(line, sizeof line, "\rthirdeye track: frame %lld, %.1f fps",
+                          static_cast<long long>(frames), fps);
+        std::cerr << line << (done ? "\r\033[K" : "") << std::flush;
+    };
 
     g_stop = false;
     auto previous = std::signal(SIGINT, onSignal);
@@ -246,11 +314,21 @@ int runTrack(const TrackArgs& a) {
                 ++seen[m.id];
         }
         out.stream() << frameJson(frame, r, trOpt.board.type != BoardType::None, ms).dump() << '\n';
+        showProgress(false);
     }
+    showProgress(true);
     std::signal(SIGINT, previous);
     if (source->state() == SourceState::Failed)
         logError("thirdeye track: the source stopped: " + source->error());
     out.commit();
+
+    if (!a.summaryJson.empty())
+        writeSummaryJson(a.summaryJson, info.name, toString(trOpt.backend), frames, withMarkers,
+                         trOpt.board.type != BoardType::None ? std::optional(boardFound)
+                                                             : std::nullopt,
+                         seen, stats, a.output);
+    if (a.quiet)
+        return source->state() == SourceState::Failed ? 1 : 0;
 
     // Summary.
     std::ostream& e = std::cerr;
@@ -297,6 +375,11 @@ Command addTrackCommand(CLI::App& app) {
     cmd->add_option("--output", a->output,
                     "Write the JSON lines to this file instead of stdout (written to a "
                     "temporary name, renamed when complete)");
+    cmd->add_option("--summary-json", a->summaryJson,
+                    "Also write the summary (frames, detection rate per id, stage timings) as "
+                    "one JSON object to this file");
+    cmd->add_flag("--quiet,-q", a->quiet,
+                  "No progress and no summary on stderr (errors and warnings still are)");
     return {cmd, [a]() -> int { return runTrack(*a); }};
 }
 

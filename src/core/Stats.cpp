@@ -69,14 +69,20 @@ std::vector<Stats::Summary> Stats::summary() const {
 }
 
 std::string Stats::report() const {
+    // The name column fits the longest stage name (at least 16 wide), so
+    // "tracking (ms per frame)" keeps the figures under their headings.
+    const std::vector<Summary> rows = summary();
+    int width = 16;
+    for (const Summary& s : rows)
+        width = std::max(width, static_cast<int>(s.name.size()));
     std::string out;
-    char line[160];
-    std::snprintf(line, sizeof line, "%-16s %8s %10s %10s %10s\n", "stage", "frames", "median ms",
-                  "p95 ms", "mean ms");
+    char line[400];
+    std::snprintf(line, sizeof line, "%-*s %8s %10s %10s %10s\n", width, "stage", "frames",
+                  "median ms", "p95 ms", "mean ms");
     out += line;
-    for (const Summary& s : summary()) {
-        std::snprintf(line, sizeof line, "%-16s %8zu %10.3f %10.3f %10.3f\n", s.name.c_str(),
-                      s.count, s.median, s.p95, s.mean);
+    for (const Summary& s : rows) {
+        std::snprintf(line, sizeof line, "%-*.*s %8zu %10.3f %10.3f %10.3f\n", width, 300,
+                      s.name.c_str(), s.count, s.median, s.p95, s.mean);
         out += line;
     }
     return out;
