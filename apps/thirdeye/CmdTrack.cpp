@@ -240,6 +240,8 @@ int runTrack(const TrackArgs& a) {
     if (!schema.find("tracker.backend"))
         declareTrackerParameters(schema);
     const ParameterList pl = loadConfiguration(schema, configs, overrides);
+    if (a.quiet && logLevel() < LogLevel::Warning)
+        setLogLevel(LogLevel::Warning); // notes go, warnings and errors stay
 
     const InputOptions inOpt = inputOptions(pl);
     const TrackerOptions trOpt = trackerOptions(pl);

@@ -1,14 +1,14 @@
 // ParameterList: the configuration tree of a ThirdEye application, read from
 // .plf files (thesis §5.2.3), command-line overrides and code.
 //
-// A tree of groups and values addressed by dotted paths ("screen.size.width").
+// A tree of groups and values addressed by dotted paths ("input.size.width").
 // Every node remembers where it was written (file:line:column) so that errors
 // found later — a wrong type, a value out of range, an unknown key — can point
 // at the line. Loading a second file merges it over the first: later wins,
 // new keys are added.
 //
 //   te::ParameterList pl("config01.plf");
-//   int width = pl.get<int>("screen.size.width");
+//   int width = pl.get<int>("screen.width");
 //   pl.set("vsync", true);                // added: vsync was not in the list
 //   pl.set("screen.isfullscreen", true);  // updated
 //   pl.applyOverride("input.mode=video"); // what --set does

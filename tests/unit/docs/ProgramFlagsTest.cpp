@@ -76,3 +76,23 @@ TEST(RunAppFlags, DefaultsAndCheckWithoutRunning) {
               0u)
         << bad.out;
 }
+
+TEST(ScriptableOutput, TrackSummaryJsonAndQuiet) {
+    const std::string file = ::testing::TempDir() + "te_track_summary.json";
+    std::remove(file.c_str());
+    const Result r =
+        run(THIRDEYE_CLI, "track --frames 3 --quiet --summary-json '" + file + "' > /dev/null");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(r.out, "") << "--quiet prints nothing on stderr";
+    const Result cat = run("cat", "'" + file + "'");
+    for (const char* field : {"\"frames\": 3", "\"framesWithMarkers\": 3", "\"backend\": \"aruco\"",
+                              "\"framesWithBoard\": null", "\"medianMs\"", "\"rate\": 1.0"})
+        EXPECT_NE(cat.out.find(field), std::string::npos) << field << " in " << cat.out;
+}
+
+TEST(ScriptableOutput, InfoJson) {
+    const Result r = run(THIRDEYE_CLI, "info --json");
+    for (const char* field : {"\"thirdeye\": \"", "\"headless\": {",
+                              "\"available\": ", "\"cameras\": [", "\"eglDevices\": ["})
+        EXPECT_NE(r.out.find(field), std::string::npos) << field << " in " << r.out;
+}
