@@ -6,6 +6,7 @@
 // so adding a demo touches no shared file.
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -30,5 +31,27 @@ DemoInfo find(std::string_view name);
 /// framework's parameters and those of the feature modules the demos use
 /// (the effects).
 Schema documentedSchema();
+
+/// Every key the demo `name` accepts (framework, effects it uses, its own):
+/// the schema `thirdeye run` validates its configuration against. Throws
+/// te::Error for an unknown name, like find().
+Schema schemaOf(std::string_view name);
+
+/// The demo a configuration runs: the `demo` key of the files merged in
+/// order, then of the `path=value` overrides (later wins), read without a
+/// schema; the `demo` default ("model") when none names one.
+std::string demoNamedIn(const std::vector<std::filesystem::path>& files,
+                        const std::vector<std::string>& overrides);
+
+/// Where `thirdeye run NAME` finds a demo's configuration: `arg` itself when
+/// it is a file, else for a bare name (`model`, `model.plf`) the file
+/// NAME.plf in $THIRDEYE_CONFIGS, beside the program in
+/// ../share/thirdeye/configs (an installed thirdeye), or in the source tree's
+/// configs/; `arg` unchanged when none has it (the loader reports it).
+std::filesystem::path findConfig(const std::string& arg);
+
+/// docs/configuration.md (`thirdeye config --markdown`): documentedSchema()'s
+/// reference, then for each demo the keys it adds, with that demo's defaults.
+std::string referenceMarkdown();
 
 } // namespace te::demos
