@@ -3,6 +3,7 @@
 //   thirdeye calibrate ../shared/data/calibration/chessboard_9x6 -o camera.yml
 //   thirdeye calibrate --pattern charuco --size 5x7 --square 40 --marker 20 shots/ -o cam.xml
 //   thirdeye calibrate --video board.mp4 -o camera.yml
+//   thirdeye calibrate --size auto shots/ -o camera.yml   (chessboard size from the views)
 #include "Command.hpp"
 
 #include <iostream>
@@ -67,8 +68,8 @@ Command addCalibrateCommand(CLI::App& app) {
         ->check(CLI::IsMember({"chessboard", "charuco"}))
         ->capture_default_str();
     cmd->add_option("--size", a->size,
-                    "Chessboard: inner corners (default 9x6, a board of 10x7 squares); "
-                    "ChArUco: squares (default 5x7)");
+                    "Chessboard: inner corners (default 9x6, a board of 10x7 squares; auto: "
+                    "found from the views); ChArUco: squares (default 5x7)");
     cmd->add_option("--square", a->square,
                     "Square side in mm (default 25 for a chessboard, 40 for ChArUco)");
     cmd->add_option("--marker", a->marker, "ChArUco marker side in mm")->capture_default_str();
@@ -115,47 +116,52 @@ Command addCalibrateCommand(CLI::App& app) {
                   "on views without a board)");
     cmd->add_flag("-v,--verbose", a->verbose, "Also log every rejected video frame");
 
-    return {cmd, [a]() -> int {
-                if (a->verbose)
-                    setLogLevel(LogLevel::Debug);
-                CalibrationJob job;
-                job.input.images = a->images;
-                job.input.video = a->video;
-                job.input.camera = a->camera;
-                job.input.frameStep = a->every;
-                job.input.maxViews = a->maxViews;
-                job.input.duration = a->duration;
-                job.output = a->output;
-                job.coverageImage = a->coverageImage;
-                CalibratorOptions& o = job.calibrator;
-                const bool charuco = a->pattern == "charuco";
-                o.pattern.type = charuco ? PatternType::Charuco : PatternType::Chessboard;
-                o.pattern.size =
-                    parseSize(a->size.empty() ? (charuco ? "5x7" : "9x6") : a->size, "--size");
-                o.pattern.squareSize = (a->square > 0 ? a->square : charuco ? 40.0 : 25.0) / 1000.0;
-                if (a->square < 0)
-                    throw Error("--square must be > 0 (mm)");
-                o.pattern.markerSize = a->marker / 1000.0;
-                o.pattern.dictionary = a->dictionary;
-                o.maxEdgeWidth = a->maxEdgeWidth;
-                o.minCorners = a->minCorners;
-                o.minViews = a->minViews;
-                o.outlierFactor = a->outlierFactor;
-                o.outlierMinError = a->outlierMinError;
-                o.minMotion = a->minMotion;
-                o.fastCheck = !a->thorough;
-                o.coverageGrid = parseSize(a->coverageGrid, "--coverage-grid");
-                o.flags = (a->fixAspect ? cv::CALIB_FIX_ASPECT_RATIO : 0) |
-                          (a->zeroTangent ? cv::CALIB_ZERO_TANGENT_DIST : 0) |
-                          (a->fixK3 ? cv::CALIB_FIX_K3 : 0) |
-                          (a->rational ? cv::CALIB_RATIONAL_MODEL : 0) |
-                          (a->fixPrincipalPoint ? cv::CALIB_FIX_PRINCIPAL_POINT : 0);
-                const CalibrationResult r = runCalibration(job);
-                std::cout << "wrote " << job.output.string() << " (RMS " << r.rms << " px, "
-                          << r.usedViews << " views) and " << coverageImagePath(job).string()
-                          << '\n';
-                return 0;
-            }};
+    return {
+        cmd, [a]() -> int {
+            if (a->verbose)
+                setLogLevel(LogLevel::Debug);
+            CalibrationJob job;
+            job.input.images = a->images;
+            job.input.video = a->video;
+            job.input.camera = a->camera;
+            job.input.frameStep = a->every;
+            job.input.maxViews = a->maxViews;
+            job.input.duration = a->duration;
+            job.output = a->output;
+            job.coverageImage = a->coverageImage;
+            CalibratorOptions& o = job.calibrator;
+            const bool charuco = a->pattern == "charuco";
+            o.pattern.type = charuco ? PatternType::Charuco : PatternType::Chessboard;
+            if (a->size == "auto" && charuco)
+                throw Error("--size auto finds a chessboard's size only; give a ChArUco "
+                            "board's squares, e.g. --size 5x7");
+            o.pattern.size =
+                a->size == "auto"
+                    ? cv::Size(0, 0) // found from the views (Calibrator.hpp)
+                    : parseSize(a->size.empty() ? (charuco ? "5x7" : "9x6") : a->size, "--size");
+            o.pattern.squareSize = (a->square > 0 ? a->square : charuco ? 40.0 : 25.0) / 1000.0;
+            if (a->square < 0)
+                throw Error("--square must be > 0 (mm)");
+            o.pattern.markerSize = a->marker / 1000.0;
+            o.pattern.dictionary = a->dictionary;
+            o.maxEdgeWidth = a->maxEdgeWidth;
+            o.minCorners = a->minCorners;
+            o.minViews = a->minViews;
+            o.outlierFactor = a->outlierFactor;
+            o.outlierMinError = a->outlierMinError;
+            o.minMotion = a->minMotion;
+            o.fastCheck = !a->thorough;
+            o.coverageGrid = parseSize(a->coverageGrid, "--coverage-grid");
+            o.flags = (a->fixAspect ? cv::CALIB_FIX_ASPECT_RATIO : 0) |
+                      (a->zeroTangent ? cv::CALIB_ZERO_TANGENT_DIST : 0) |
+                      (a->fixK3 ? cv::CALIB_FIX_K3 : 0) |
+                      (a->rational ? cv::CALIB_RATIONAL_MODEL : 0) |
+                      (a->fixPrincipalPoint ? cv::CALIB_FIX_PRINCIPAL_POINT : 0);
+            const CalibrationResult r = runCalibration(job);
+            std::cout << "wrote " << job.output.string() << " (RMS " << r.rms << " px, "
+                      << r.usedViews << " views) and " << coverageImagePath(job).string() << '\n';
+            return 0;
+        }};
 }
 
 } // namespace te::cli

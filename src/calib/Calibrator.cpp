@@ -103,11 +103,181 @@ bool collinear(const std::vector<cv::Point3f>& p) {
     return true;
 }
 
+// Mean grey value over a 5x5 grid of points around the square whose grid
+// coordinates are (cx, cy) +- 0.25, mapped by H; false when a point is
+// outside the image.
+bool squareLevel(const cv::Mat& g, const cv::Matx33d& H, double cx, double cy, double& level) {
+    double sum = 0;
+    for (int v = -2; v <= 2; ++v)
+        for (int u = -2; u <= 2; ++u) {
+            const cv::Vec3d p = H * cv::Vec3d(cx + 0.125 * u, cy + 0.125 * v, 1.0);
+            if (!(std::abs(p[2]) > 1e-12))
+                return false;
+            const double x = p[0] / p[2], y = p[1] / p[2];
+            if (!(x >= 0 && y >= 0 && x <= g.cols - 2 && y <= g.rows - 2))
+                return false;
+            const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+            const double fx = x - x0, fy = y - y0;
+            const uchar* r0 = g.ptr<uchar>(y0);
+            const uchar* r1 = g.ptr<uchar>(y0 + 1);
+            sum += (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) +
+                   fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+        }
+    level = sum / 25;
+    return true;
+}
+
+} // namespace
+
+GridContinuation chessboardContinuation(const cv::Mat& grey, cv::Size size,
+                                        const std::vector<cv::Point2f>& corners) {
+    GridContinuation out;
+    const int w = size.width, h = size.height;
+    if (w < 2 || h < 2 || static_cast<int>(corners.size()) != w * h || grey.type() != CV_8UC1)
+        return out;
+    auto at = [&](int x, int y) { return corners[static_cast<std::size_t>(y * w + x)]; };
+    // The checker's parity and contrast from the inner squares (their
+    // centres are the means of their four corners).
+    double sums[2] = {0, 0};
+    int counts[2] = {0, 0};
+    for (int y = 0; y + 1 < h; ++y)
+        for (int x = 0; x + 1 < w; ++x) {
+            std::vector<cv::Point2f> src = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+            std::vector<cv::Point2f> dst = {at(x, y), at(x + 1, y), at(x + 1, y + 1), at(x, y + 1)};
+            const cv::Matx33d H(cv::getPerspectiveTransform(src, dst));
+            double level = 0;
+            if (squareLevel(grey, H, 0.5, 0.5, level)) {
+                sums[(x + y) % 2] += level;
+                ++counts[(x + y) % 2];
+            }
+        }
+    if (counts[0] == 0 || counts[1] == 0)
+        return out;
+    const double m0 = sums[0] / counts[0], m1 = sums[1] / counts[1];
+    const double contrast = std::abs(m0 - m1), mid = 0.5 * (m0 + m1);
+    if (contrast < 20)
+        return out; // too flat to tell
+    const int darkParity = m0 < m1 ? 0 : 1;
+
+    // Side k: 0 top, 1 bottom, 2 left, 3 right. Ring r = 1 is the found
+    // pattern's own outer squares (a check of the prediction), r >= 2 lies
+    // beyond it.
+    for (int side = 0; side < 4; ++side) {
+        const bool rows = side < 2;
+        const int n = rows ? h : w, along = rows ? w : h;
+        const int k0 = (side == 0 || side == 2) ? 0 : std::max(0, n - 3);
+        const int k1 = std::min(n, k0 + 3);
+        std::vector<cv::Point2f> src, dst;
+        for (int k = k0; k < k1; ++k)
+            for (int a = 0; a < along; ++a) {
+                const int x = rows ? a : k, y = rows ? k : a;
+                src.emplace_back(static_cast<float>(x), static_cast<float>(y));
+                dst.push_back(at(x, y));
+            }
+        const cv::Mat Hm = cv::findHomography(src, dst, 0);
+        if (Hm.empty())
+            continue;
+        const cv::Matx33d H(Hm);
+        int extra = 0;
+        for (int r = 1; r <= 12; ++r) {
+            // The ring's square index across the side (grid units: square
+            // j spans [j, j + 1]).
+            const int j = (side == 0 || side == 2) ? -r : n - 2 + r;
+            int evaluated = 0, matched = 0, nd = 0, nl = 0;
+            double sd = 0, sl = 0;
+            for (int i = -1; i < along; ++i) {
+                const int sx = rows ? i : j, sy = rows ? j : i;
+                double level = 0;
+                if (!squareLevel(grey, H, sx + 0.5, sy + 0.5, level))
+                    continue;
+                ++evaluated;
+                const bool dark = (((sx + sy) % 2) + 2) % 2 == darkParity;
+                matched += (level < mid) == dark ? 1 : 0;
+                (dark ? sd : sl) += level;
+                ++(dark ? nd : nl);
+            }
+            const bool enough = evaluated >= std::max(3, (along + 2) / 2) && nd > 0 && nl > 0;
+            const bool checker =
+                enough && matched >= 0.8 * evaluated && sl / nl - sd / nd >= 0.5 * contrast;
+            if (r == 1) {
+                if (!checker)
+                    break; // the prediction does not fit the board itself
+                continue;
+            }
+            if (!checker)
+                break;
+            ++extra;
+        }
+        (side == 0 ? out.top : side == 1 ? out.bottom : side == 2 ? out.left : out.right) = extra;
+    }
+    return out;
+}
+
+cv::Size detectChessboardSize(const cv::Mat& grey) {
+    std::vector<cv::Point2f> seed;
+    cv::Mat meta;
+    if (!cv::findChessboardCornersSB(grey, {3, 3}, seed, cv::CALIB_CB_LARGER, meta) ||
+        meta.total() != seed.size())
+        return {};
+    const cv::Size seedSize(meta.cols, meta.rows);
+    const cv::Size grown = chessboardContinuation(grey, seedSize, seed).size(seedSize);
+    // Candidates near the grown size, largest first; each must be found by
+    // the classic detector (the one the calibration uses) and not continue.
+    std::vector<cv::Size> tried;
+    std::vector<cv::Size> candidates;
+    for (int dw = 0; dw <= 2; ++dw)
+        for (int dh = 0; dh <= 2; ++dh)
+            if (grown.width - dw >= 3 && grown.height - dh >= 3)
+                candidates.emplace_back(grown.width - dw, grown.height - dh);
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](cv::Size a, cv::Size b) { return a.area() > b.area(); });
+    const int flags =
+        cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK;
+    std::vector<cv::Point2f> corners;
+    for (std::size_t c = 0; c < candidates.size() && c < 12; ++c) {
+        const cv::Size s = candidates[c];
+        if (std::find(tried.begin(), tried.end(), s) != tried.end())
+            continue;
+        tried.push_back(s);
+        if (!cv::findChessboardCorners(grey, s, corners, flags))
+            continue;
+        const GridContinuation more = chessboardContinuation(grey, s, corners);
+        if (!more.continues())
+            return s.width >= s.height ? s : cv::Size(s.height, s.width);
+        // A sub-grid: try the size it points to once.
+        const cv::Size bigger = more.size(s);
+        if (std::find(tried.begin(), tried.end(), bigger) == tried.end())
+            candidates.insert(candidates.begin() + static_cast<std::ptrdiff_t>(c) + 1, bigger);
+    }
+    return {};
+}
+
+namespace {
+
+std::string continuationText(const GridContinuation& g) {
+    std::string out;
+    auto part = [&](int n, const char* what, const char* where) {
+        if (n <= 0)
+            return;
+        out += (out.empty() ? "" : ", ") + std::to_string(n) + " more " + what +
+               (n == 1 ? "" : "s") + " " + where;
+    };
+    part(g.top, "row", "at the top");
+    part(g.bottom, "row", "at the bottom");
+    part(g.left, "column", "on the left");
+    part(g.right, "column", "on the right");
+    return out;
+}
+
 } // namespace
 
 std::string CalibrationPattern::describe() const {
     char buf[200];
-    if (type == PatternType::Chessboard)
+    if (type == PatternType::Chessboard && size.area() == 0)
+        std::snprintf(buf, sizeof buf,
+                      "chessboard (inner corners found from the views), square %.1f mm",
+                      squareSize * 1000);
+    else if (type == PatternType::Chessboard)
         std::snprintf(buf, sizeof buf, "chessboard %dx%d inner corners, square %.1f mm", size.width,
                       size.height, squareSize * 1000);
     else
@@ -139,6 +309,14 @@ struct Calibrator::Impl {
     cv::Mat grey;                      // reused between views
 
     bool detect(const cv::Mat& g, Detection& d, ViewReport& r);
+    void setChessboardSize(cv::Size size) {
+        o.pattern.size = size;
+        chessObject.clear();
+        for (int y = 0; y < size.height; ++y)
+            for (int x = 0; x < size.width; ++x)
+                chessObject.emplace_back(static_cast<float>(x * o.pattern.squareSize),
+                                         static_cast<float>(y * o.pattern.squareSize), 0.0f);
+    }
     bool tooSimilar(const Detection& d, ViewReport& r) const;
 };
 
@@ -153,14 +331,13 @@ Calibrator::Calibrator(CalibratorOptions options) : m_impl(std::make_unique<Impl
     if (m.o.coverageGrid.width < 1 || m.o.coverageGrid.height < 1)
         throw Error("calibration: the coverage grid needs at least 1x1 cells");
     if (p.type == PatternType::Chessboard) {
+        if (p.size.area() == 0 && p.size.width == 0 && p.size.height == 0)
+            return; // auto: the first view with a board sets it (setChessboardSize)
         if (p.size.width < 3 || p.size.height < 3)
             throw Error("chessboard size " + sizeText(p.size) +
                         ": give the inner corners, at least 3x3 (--size; a board of 10x7 "
                         "squares has 9x6 inner corners)");
-        for (int y = 0; y < p.size.height; ++y)
-            for (int x = 0; x < p.size.width; ++x)
-                m.chessObject.emplace_back(static_cast<float>(x * p.squareSize),
-                                           static_cast<float>(y * p.squareSize), 0.0f);
+        m.setChessboardSize(p.size);
         return;
     }
     if (p.size.width < 3 || p.size.height < 3)
@@ -228,11 +405,36 @@ const ViewReport& Calibrator::addUnreadable(const std::string& name, const std::
 bool Calibrator::Impl::detect(const cv::Mat& g, Detection& d, ViewReport& r) {
     const CalibrationPattern& p = o.pattern;
     if (p.type == PatternType::Chessboard) {
+        if (p.size.area() == 0) {
+            const cv::Size found = detectChessboardSize(g);
+            if (found.area() == 0) {
+                r.status = ViewReport::Status::NotFound;
+                r.reason = "no chessboard found (--size auto)";
+                return false;
+            }
+            setChessboardSize(found);
+            logInfo("calibrate: --size auto: " + r.name + " shows a chessboard of " +
+                    sizeText(found) + " inner corners; using that size for every view");
+        }
         const int flags = cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE |
                           (o.fastCheck ? cv::CALIB_CB_FAST_CHECK : 0);
         if (!cv::findChessboardCorners(g, p.size, d.image, flags)) {
             r.status = ViewReport::Status::NotFound;
             r.reason = "chessboard " + sizeText(p.size) + " not found";
+            return false;
+        }
+        // findChessboardCorners also finds sub-grids of a larger board in
+        // some views; a fit on those is wrong (seen: fx 949, cy 115 instead
+        // of fx 879, cy 218 with --size 7x6 on a 7x7 board).
+        const GridContinuation more = chessboardContinuation(g, p.size, d.image);
+        if (more.continues()) {
+            r.status = ViewReport::Status::LargerGrid;
+            r.largerGrid = more.size(p.size);
+            r.corners = static_cast<int>(d.image.size());
+            r.reason = "the chessboard continues past the " + sizeText(p.size) +
+                       " inner corners found (" + continuationText(more) +
+                       " of squares): the board has at least " + sizeText(r.largerGrid) +
+                       " inner corners";
             return false;
         }
         double minDist = 1e30;
@@ -399,6 +601,37 @@ CalibrationResult Calibrator::calibrate() const {
     const std::size_t total = m.views.size();
     if (total == 0)
         throw Error("calibration: no views were given");
+    // A sub-grid in any view means --size is wrong, whatever the other
+    // views say: stop and name the likely size (the most common one seen).
+    {
+        std::map<std::pair<int, int>, int> larger;
+        int n = 0;
+        for (const auto& v : m.views)
+            if (v.status == ViewReport::Status::LargerGrid) {
+                ++larger[{v.largerGrid.width, v.largerGrid.height}];
+                ++n;
+            }
+        if (n > 0) {
+            auto best = larger.begin();
+            for (auto it = larger.begin(); it != larger.end(); ++it)
+                if (it->second > best->second)
+                    best = it;
+            const std::string size =
+                std::to_string(best->first.first) + "x" + std::to_string(best->first.second);
+            throw Error("the chessboard continues past the " + sizeText(p.size) +
+                        " inner corners found in " + std::to_string(n) + " of " +
+                        std::to_string(total) +
+                        " views: --size names fewer corners than the board has, and a fit on "
+                        "part of the board is wrong. The board probably has " +
+                        size + " inner corners: calibrate with --size " + size +
+                        " (or --size auto). " + rejectionSummary(m.views));
+        }
+    }
+    if (m.detections.empty() && p.type == PatternType::Chessboard && p.size.area() == 0)
+        throw Error("--size auto: no chessboard was found in any of the " + std::to_string(total) +
+                    " views; give the inner corners with --size (a board of 10x7 squares has "
+                    "9x6) and check that the whole board is in view. " +
+                    rejectionSummary(m.views));
     if (m.detections.empty()) {
         bool anyFound = false;
         for (const auto& v : m.views)

@@ -13,7 +13,14 @@
 //    3 px; a Gaussian blur of sigma 2 px gives about 6 px;
 //  - too few corners (ChArUco, partly hidden board), or all on one line;
 //  - too similar to an accepted view (video and camera input: the corners
-//    moved less than minMotion of the image diagonal).
+//    moved less than minMotion of the image diagonal);
+//  - part of a larger grid (chessboard): the checker pattern continues past
+//    the corners found, so --size names fewer corners than the board has
+//    (cv::findChessboardCorners finds such sub-grids in some views, and a
+//    fit on them is wrong: see chessboardContinuation below). calibrate()
+//    then stops and names the likely real size.
+// A chessboard size of 0x0 means "auto": the first view in which a board is
+// found (detectChessboardSize) fixes the size for all views.
 // Chessboard corners are refined to sub-pixel accuracy with cv::cornerSubPix
 // in a window of a third of the closest corner spacing (a fixed 11x11 window
 // straddles neighbouring squares on small boards: RMS 1.2 px instead of 0.2 px
@@ -52,7 +59,8 @@ struct EnumNames<PatternType> {
 struct CalibrationPattern {
     PatternType type = PatternType::Chessboard;
     /// Chessboard: inner corners (columns x rows; the thesis's 9x6 is a board
-    /// of 10x7 squares). ChArUco: squares (columns x rows), as in Board.hpp.
+    /// of 10x7 squares; 0x0: found from the views). ChArUco: squares
+    /// (columns x rows), as in Board.hpp.
     cv::Size size{9, 6};
     double squareSize = 0.025; // m, side of one square (sets the units of the poses only)
     double markerSize = 0.02;  // m, ChArUco marker side
@@ -91,14 +99,16 @@ struct ViewReport {
         Blurred,
         TooFewCorners,
         TooSimilar,
-        Outlier
+        Outlier,
+        LargerGrid
     };
     std::string name;
     Status status = Status::NotFound;
     std::string reason;    // why it was rejected (empty when accepted)
     int corners = 0;       // corners found
     double edgeWidth = -1; // px, -1 when not measured
-    double error = -1; // px RMS reprojection error in the final fit (or the fit that dropped it)
+    double error = -1;   // px RMS reprojection error in the final fit (or the fit that dropped it)
+    cv::Size largerGrid; // LargerGrid: the inner corners the pattern seems to have
     bool used() const { return status == Status::Accepted; }
 };
 template <>
@@ -111,7 +121,8 @@ struct EnumNames<ViewReport::Status> {
         {ViewReport::Status::Blurred, "blurred"},
         {ViewReport::Status::TooFewCorners, "too few corners"},
         {ViewReport::Status::TooSimilar, "too similar"},
-        {ViewReport::Status::Outlier, "outlier"}};
+        {ViewReport::Status::Outlier, "outlier"},
+        {ViewReport::Status::LargerGrid, "part of a larger grid"}};
 };
 
 struct CalibrationResult {
@@ -125,6 +136,34 @@ struct CalibrationResult {
     CoverageReport coverage;     // of the used views
     std::string calibrationTime; // local time, ISO 8601
 };
+
+/// How many rows/columns of squares the checker pattern continues past the
+/// corners found on each side (0: the white margin or anything but the
+/// continued pattern is there, or that side is outside the image).
+struct GridContinuation {
+    int left = 0, right = 0, top = 0, bottom = 0;
+    bool continues() const { return left + right + top + bottom > 0; }
+    /// The inner corners of the whole pattern, for `found` inner corners.
+    cv::Size size(cv::Size found) const {
+        return {found.width + left + right, found.height + top + bottom};
+    }
+};
+
+/// Looks past each side of the chessboard corners `corners` (row-major,
+/// `size` inner corners, as cv::findChessboardCorners gives them) in the grey
+/// image: each ring of squares beyond is predicted from a homography of the
+/// nearest corner rows, and counts as the pattern continuing when at least
+/// 80 % of its squares are dark or light as the checker's parity says and
+/// its dark and light squares differ by at least half the board's contrast.
+GridContinuation chessboardContinuation(const cv::Mat& grey, cv::Size size,
+                                        const std::vector<cv::Point2f>& corners);
+
+/// The inner corners (larger side first) of the chessboard in `grey`, 0x0
+/// when none is found: a seed grid from cv::findChessboardCornersSB (any
+/// size, CALIB_CB_LARGER), grown with chessboardContinuation, then the
+/// largest size near it that cv::findChessboardCorners confirms and that
+/// does not continue.
+cv::Size detectChessboardSize(const cv::Mat& grey);
 
 class Calibrator {
 public:

@@ -1,5 +1,5 @@
 te_add_test(te_calib_tests
-  SOURCES CalibratorTest.cpp MarkerSheetTest.cpp BoardSheetTest.cpp
+  SOURCES CalibratorTest.cpp MarkerSheetTest.cpp BoardSheetTest.cpp GridSizeTest.cpp
   LIBS thirdeye::calib thirdeye::markers thirdeye::config opencv_imgcodecs opencv_imgproc
        opencv_calib3d opencv_aruco opencv_videoio PkgConfig::apriltag
   LABELS unit)
@@ -25,4 +25,10 @@ if(TARGET thirdeye)
     COMMAND thirdeye calibrate ${_out}/nothing-here/*.jpg -o ${_out}/camera.yml)
   set_tests_properties(cli.calibrate.no-images PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "thirdeye calibrate: error: no images found")
+endif()
+if(TARGET thirdeye)
+  add_test(NAME cli.calibrate.auto-size-charuco
+    COMMAND thirdeye calibrate --pattern charuco --size auto ${CMAKE_CURRENT_BINARY_DIR}/cli -o ${CMAKE_CURRENT_BINARY_DIR}/cli/camera.yml)
+  set_tests_properties(cli.calibrate.auto-size-charuco PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "thirdeye calibrate: error: --size auto finds a chessboard's size only")
 endif()
