@@ -10,10 +10,12 @@
 // Each line: {"frame", "time", "fullSearch", "ms", "markers": [{"id",
 // "corners" [[x, y] x4], "center", "rvec", "tvec", "modelMatrix" (16 values,
 // column-major, marker -> OpenGL camera), "reprojectionError",
-// "ambiguous"}], "board": {...} or null}. Conventions: docs/tracking.md.
+// "ambiguous", "hamming", "decisionMargin" (-1: not reported by the backend)}], "board": {...} or
+// null}. Conventions: docs/tracking.md.
 // --output writes to a temporary file renamed into place when complete.
 #include "Command.hpp"
 
+#include <Demos.hpp>
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -27,7 +29,6 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <Demos.hpp>
 #include <thirdeye/app/Parameters.hpp>
 #include <thirdeye/config/Schema.hpp>
 #include <thirdeye/core/AtomicFile.hpp>
@@ -134,7 +135,9 @@ nlohmann::json frameJson(const Frame& f, const TrackingResult& r, bool haveBoard
                            {"tvec", vec(m.tvec)},
                            {"modelMatrix", mat(m.modelMatrix)},
                            {"reprojectionError", m.reprojectionError},
-                           {"ambiguous", m.ambiguous}});
+                           {"ambiguous", m.ambiguous},
+                           {"hamming", m.hamming},
+                           {"decisionMargin", m.decisionMargin}});
     }
     nlohmann::json board = nullptr;
     if (haveBoard) {

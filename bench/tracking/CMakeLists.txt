@@ -2,6 +2,8 @@ te_add_executable(bench_tracking_speed SOURCES SpeedBench.cpp
   LIBS thirdeye::tracking thirdeye::input)
 te_add_executable(bench_tracking_accuracy SOURCES AccuracyBench.cpp
   LIBS thirdeye::tracking thirdeye::input)
+te_add_executable(bench_tracking_phase SOURCES PhaseSweepBench.cpp
+  LIBS thirdeye::tracking thirdeye::input opencv_imgcodecs)
 
 if(THIRDEYE_BUILD_TESTS)
   # Each sequence and setting with its figures (tests/bench/expect-figures.sh).
@@ -19,6 +21,10 @@ if(THIRDEYE_BUILD_TESTS)
     "^apriltag default \\(decimate 2\\) +[0-9]+/[0-9]+ +0( +[0-9]+\\.[0-9]+){7}$"
     "^apriltag decimate 4 +[0-9]+/[0-9]+ +0( +[0-9]+\\.[0-9]+){7}$"
     -- $<TARGET_FILE:bench_tracking_accuracy> --quick)
-  set_tests_properties(bench_tracking_speed_quick bench_tracking_accuracy_quick
+  add_test(NAME bench_tracking_phase_quick COMMAND ${PROJECT_SOURCE_DIR}/tests/bench/expect-figures.sh
+    "^DICT_4X4_50 total: [0-9]+ markers; ThirdEye default: [0-9]+ missed"
+    "^markers OpenCV's default finds and ThirdEye's default misses: [0-9]+"
+    -- $<TARGET_FILE:bench_tracking_phase> --quick)
+  set_tests_properties(bench_tracking_speed_quick bench_tracking_accuracy_quick bench_tracking_phase_quick
     PROPERTIES LABELS bench TIMEOUT 300)
 endif()

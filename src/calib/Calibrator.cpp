@@ -104,13 +104,14 @@ bool collinear(const std::vector<cv::Point3f>& p) {
 }
 
 // Mean grey value over a 5x5 grid of points around the square whose grid
-// coordinates are (cx, cy) +- 0.25, mapped by H; false when a point is
+// coordinates are (cx, cy) +- 0.125 (lens distortion bends the
+// extrapolated grid), mapped by H; false when a point is
 // outside the image.
 bool squareLevel(const cv::Mat& g, const cv::Matx33d& H, double cx, double cy, double& level) {
     double sum = 0;
     for (int v = -2; v <= 2; ++v)
         for (int u = -2; u <= 2; ++u) {
-            const cv::Vec3d p = H * cv::Vec3d(cx + 0.125 * u, cy + 0.125 * v, 1.0);
+            const cv::Vec3d p = H * cv::Vec3d(cx + 0.0625 * u, cy + 0.0625 * v, 1.0);
             if (!(std::abs(p[2]) > 1e-12))
                 return false;
             const double x = p[0] / p[2], y = p[1] / p[2];
@@ -198,7 +199,7 @@ GridContinuation chessboardContinuation(const cv::Mat& grey, cv::Size size,
             }
             const bool enough = evaluated >= std::max(3, (along + 2) / 2) && nd > 0 && nl > 0;
             const bool checker =
-                enough && matched >= 0.8 * evaluated && sl / nl - sd / nd >= 0.5 * contrast;
+                enough && matched >= 0.8 * evaluated && sl / nl - sd / nd >= 0.3 * contrast;
             if (r == 1) {
                 if (!checker)
                     break; // the prediction does not fit the board itself

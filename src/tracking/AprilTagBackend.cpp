@@ -33,11 +33,17 @@ MarkerFamily detectableFamily(const std::string& name) {
 
 } // namespace
 
+int aprilTagMaxHamming(const AprilTagOptions& o) {
+    if (o.maxHamming >= 0)
+        return std::clamp(o.maxHamming, 0, 3);
+    return o.family == "tag16h5" || o.family == "tag25h9" ? 0 : 1;
+}
+
 AprilTagBackend::AprilTagBackend(const AprilTagOptions& options)
     : m_options(options), m_familyHandle(detectableFamily(options.family)),
       m_family(m_familyHandle.aprilTagFamily()) {
     m_detector = apriltag_detector_create();
-    apriltag_detector_add_family_bits(m_detector, m_family, std::clamp(options.maxHamming, 0, 3));
+    apriltag_detector_add_family_bits(m_detector, m_family, aprilTagMaxHamming(options));
     m_detector->quad_decimate = static_cast<float>(std::max(1.0, options.quadDecimate));
     m_detector->quad_sigma = static_cast<float>(options.quadSigma);
     m_detector->nthreads = std::max(1, options.threads);
@@ -65,8 +71,12 @@ void AprilTagBackend::detect(const cv::Mat& gray, double /*minSidePx*/, cv::Poin
     for (int i = 0; i < zarray_size(detections); ++i) {
         apriltag_detection_t* det = nullptr;
         zarray_get(detections, i, &det);
+        if (det->decision_margin < m_options.minDecisionMargin)
+            continue;
         Detection d;
         d.id = det->id;
+        d.hamming = det->hamming;
+        d.decisionMargin = det->decision_margin;
         // AprilTag wraps the corners counter-clockwise from the bottom-left
         // of its own tag image: p = BL, BR, TR, TL. OpenCV's DICT_APRILTAG_*
         // draw the same codes turned by 180 degrees, so in OpenCV's (and the
@@ -125,15 +135,22 @@ void describeAprilTag(Binder& tracker, TrackerOptions& o) {
              "Sharpening of the decoded image; helps small tags")
         .range(0, 10);
     ap.field("maxhamming", &at.maxHamming,
-             "Bit errors corrected when decoding (more finds damaged tags, and more false ids)")
-        .range(0, 3);
+             "Bit errors corrected when decoding (more finds damaged tags, and more false ids); "
+             "-1: per family, 0 for tag16h5 and tag25h9, 1 otherwise")
+        .range(-1, 3);
+    ap.field("mindecisionmargin", &at.minDecisionMargin,
+             "Drop detections whose decision margin (AprilTag's confidence: mean distance of "
+             "the bits from the threshold) is lower; 0 keeps all")
+        .range(0, 255)
+        .unit("grey levels");
 
     if (!tracker.reading() || o.backend != "apriltag")
         return;
     if (o.threshold >= 0)
-        logWarning("tracker.threshold = " + std::to_string(o.threshold) +
-                   " has no effect: ARToolKitPlus's fixed threshold has no counterpart in the "
-                   "apriltag backend, which binarises adaptively (tune tracker.apriltag.quadsigma)");
+        logWarning(
+            "tracker.threshold = " + std::to_string(o.threshold) +
+            " has no effect: ARToolKitPlus's fixed threshold has no counterpart in the "
+            "apriltag backend, which binarises adaptively (tune tracker.apriltag.quadsigma)");
     if (std::abs(o.borderWidth - 0.125) > 1e-9)
         logWarning("tracker.borderwidth has no effect with the apriltag backend: each family has "
                    "its own border");

@@ -4,15 +4,18 @@
 // pixel convention (see AprilTagBackend.cpp).
 #pragma once
 
-#include <thirdeye/tracking/MarkerDetector.hpp>
-
 #include <thirdeye/markers/MarkerFamily.hpp>
+#include <thirdeye/tracking/MarkerDetector.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
 
 struct apriltag_detector;
 struct apriltag_family;
 
 namespace te {
+
+/// The bit errors corrected for `options` (maxHamming, or the family's safe
+/// default when it is -1).
+int aprilTagMaxHamming(const AprilTagOptions& options);
 
 class AprilTagBackend final : public MarkerDetector {
 public:

@@ -146,6 +146,12 @@ bool refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& c, double rang
     return true;
 }
 
+double arucoErrorCorrectionRate(const ArucoOptions& o) {
+    if (o.errorCorrectionRate >= 0)
+        return o.errorCorrectionRate;
+    return o.dictionary == "DICT_APRILTAG_16h5" || o.dictionary == "DICT_APRILTAG_25h9" ? 0.0 : 0.6;
+}
+
 cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& o) {
     auto p = cv::aruco::DetectorParameters::create();
     switch (o.cornerRefinement) {
@@ -181,7 +187,7 @@ cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& o) {
     p->adaptiveThreshWinSizeStep =
         o.adaptiveThreshWinSizeStep > 0 ? o.adaptiveThreshWinSizeStep : 10;
     p->minMarkerPerimeterRate = o.minMarkerPerimeterRate;
-    p->errorCorrectionRate = o.errorCorrectionRate;
+    p->errorCorrectionRate = arucoErrorCorrectionRate(o);
     p->detectInvertedMarker = o.detectInverted;
     p->markerBorderBits = std::max(1, o.borderBits);
     // OpenCV 4.6 throws in ArUco3 mode unless both of these are set.
@@ -250,6 +256,121 @@ void ArucoBackend::refine(const cv::Mat& gray, CornerRefinement method) {
     }
 }
 
+// Reads the marker inside corners `c` (OpenCV order, outer corners of the
+// black border) at full resolution: the marker warped to 8 px per cell,
+// Otsu's threshold, each cell's majority over its inner 6x6 pixels, the
+// border checked (at most 35 % wrong cells, OpenCV's default) and the data
+// bits identified with the configured error correction. On success `c` is
+// rotated so that c[0] is the marker's top-left, as detectMarkers does.
+bool ArucoBackend::decodeAt(const cv::Mat& gray, std::vector<cv::Point2f>& c, int& id) {
+    const int bits = m_dictionary->markerSize, border = std::max(1, m_options.borderBits);
+    const int cells = bits + 2 * border, px = 8, side = cells * px;
+    const std::array<cv::Point2f, 4> dst = {
+        cv::Point2f(-0.5f, -0.5f), cv::Point2f(side - 0.5f, -0.5f),
+        cv::Point2f(side - 0.5f, side - 0.5f), cv::Point2f(-0.5f, side - 0.5f)};
+    const cv::Mat H = cv::getPerspectiveTransform(c.data(), dst.data());
+    cv::warpPerspective(gray, m_canonical, H, cv::Size(side, side), cv::INTER_LINEAR);
+    cv::Scalar mean, dev;
+    cv::meanStdDev(m_canonical, mean, dev);
+    if (dev[0] < 5)
+        return false; // flat: no marker
+    cv::threshold(m_canonical, m_binary, 125, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+    cv::Mat bitsAll(cells, cells, CV_8UC1);
+    for (int y = 0; y < cells; ++y)
+        for (int x = 0; x < cells; ++x) {
+            const int n =
+                cv::countNonZero(m_binary(cv::Rect(x * px + 1, y * px + 1, px - 2, px - 2)));
+            bitsAll.at<uchar>(y, x) = n > (px - 2) * (px - 2) / 2 ? 1 : 0;
+        }
+    int borderErrors = 0;
+    for (int y = 0; y < cells; ++y)
+        for (int x = 0; x < cells; ++x)
+            if ((x < border || y < border || x >= cells - border || y >= cells - border) &&
+                bitsAll.at<uchar>(y, x))
+                ++borderErrors;
+    const int borderCells = cells * cells - bits * bits;
+    if (borderErrors > static_cast<int>(0.35 * borderCells))
+        return false;
+    const cv::Mat onlyBits = bitsAll(cv::Rect(border, border, bits, bits)).clone();
+    int rotation = 0;
+    if (!m_dictionary->identify(onlyBits, id, rotation, m_params->errorCorrectionRate))
+        return false;
+    std::rotate(c.begin(), c.begin() + 4 - rotation, c.end());
+    return true;
+}
+
+// ArUco3's second look. OpenCV 4.6 decodes an ArUco3 candidate in the
+// smallest pyramid level where its side is still >= tau_c; with tau_c = 24 a
+// 4x4 marker is then decoded at 4-8 px per cell after two pyrDowns, and a
+// candidate whose corners are one downscaled pixel off fails there (seen: a
+// 102 px marker missed at every 4th x position). The candidates it rejects
+// are read again here at full resolution, from corners refined on the full
+// image — only where a candidate failed, so a frame without rejected
+// candidates costs nothing more. A candidate that is the outline of the
+// marker's paper (a narrow quiet zone on a darker background: the paper's
+// edge is a second square just outside the black border, and OpenCV keeps
+// it) is also tried shrunk to where the black border would be.
+void ArucoBackend::secondLook(const cv::Mat& gray, const cv::aruco::DetectorParameters& params,
+                              double minSide) {
+    // OpenCV 4.6 returns the ArUco3 rejects in the downscaled image's pixels.
+    const double fxfy = params.minSideLengthCanonicalImg /
+                        (params.minSideLengthCanonicalImg +
+                         std::max(gray.cols, gray.rows) * params.minMarkerLengthRatioOriginalImg);
+    const int sw = std::max(1, cvRound(gray.cols * fxfy)),
+              sh = std::max(1, cvRound(gray.rows * fxfy));
+    const float sx = static_cast<float>(gray.cols) / static_cast<float>(sw),
+                sy = static_cast<float>(gray.rows) / static_cast<float>(sh);
+    const int cells = m_dictionary->markerSize + 2 * std::max(1, m_options.borderBits);
+    std::vector<cv::Point2f> c(4);
+    for (const auto& r : m_rejected) {
+        if (r.size() != 4)
+            continue;
+        for (int k = 0; k < 4; ++k)
+            c[k] = cv::Point2f((r[k].x + 0.5f) * sx - 0.5f, (r[k].y + 0.5f) * sy - 0.5f);
+        double minEdge = 1e9;
+        for (int k = 0; k < 4; ++k)
+            minEdge = std::min(minEdge, cv::norm(c[k] - c[(k + 1) % 4]));
+        // Too small to be a wanted marker, or on an already found one.
+        if (minEdge < 0.7 * minSide || minEdge < 4.0 * cells / 2)
+            continue;
+        const cv::Point2f centre = (c[0] + c[1] + c[2] + c[3]) * 0.25f;
+        bool known = false;
+        for (const auto& m : m_corners)
+            known = known || cv::pointPolygonTest(m, centre, false) >= 0;
+        if (known)
+            continue;
+        const std::vector<cv::Point2f> start = c;
+        int id = -1;
+        bool ok = false;
+        for (int attempt = 0; attempt < 2 && !ok; ++attempt) {
+            c = start;
+            if (attempt == 1) {
+                // The paper's outline: the black square of a quiet zone of
+                // 1/8 of the side is 1/1.25 of it, about the same centre.
+                for (auto& p : c)
+                    p = centre + (p - centre) * 0.8f;
+            }
+            double edge = 1e9;
+            for (int k = 0; k < 4; ++k)
+                edge = std::min(edge, cv::norm(c[k] - c[(k + 1) % 4]));
+            refineByEdges(gray, c, std::clamp(0.6 * edge / cells, 1.5, 10.0), &m_camera,
+                          m_edgePoints);
+            ok = decodeAt(gray, c, id);
+        }
+        if (!ok)
+            continue;
+        bool duplicate = false;
+        for (std::size_t i = 0; i < m_ids.size(); ++i)
+            duplicate = duplicate ||
+                        (m_ids[i] == id && cv::pointPolygonTest(m_corners[i], centre, false) >= 0);
+        if (duplicate)
+            continue;
+        m_corners.push_back(c);
+        m_ids.push_back(id);
+        ++m_secondLookFound;
+    }
+}
+
 void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f offset,
                           std::vector<Detection>& out) {
     cv::Ptr<cv::aruco::DetectorParameters> params = m_params;
@@ -276,8 +397,16 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
     }
     m_corners.clear();
     m_ids.clear();
-    cv::aruco::detectMarkers(gray, m_dictionary, m_corners, m_ids, params);
+    m_rejected.clear();
+    m_secondLookFound = 0;
     m_camera.offset = offset;
+    const bool second = m_options.secondLook && params->useAruco3Detection;
+    if (second) {
+        cv::aruco::detectMarkers(gray, m_dictionary, m_corners, m_ids, params, m_rejected);
+        secondLook(gray, *params, minSidePx > 0 ? minSidePx : m_options.minMarkerSize * maxDim);
+    } else {
+        cv::aruco::detectMarkers(gray, m_dictionary, m_corners, m_ids, params);
+    }
     refine(gray, params->useAruco3Detection ? m_ownFast : m_ownFull);
     // OpenCV 4.6's AprilTag refinement keeps AprilTag's pixel convention
     // (centres at half-integers): its corners sit about +0.5 px off
@@ -360,9 +489,14 @@ void describeAruco(Binder& tracker, TrackerOptions& o) {
              "Smallest marker perimeter / larger image side")
         .range(0, 4);
     ar.field("errorcorrectionrate", &a.errorCorrectionRate,
-             "Share of the dictionary's error-correction capability used")
-        .range(0, 1);
+             "Share of the dictionary's error-correction capability used; -1: 0 for "
+             "DICT_APRILTAG_16h5 and DICT_APRILTAG_25h9, 0.6 (OpenCV's) otherwise")
+        .range(-1, 1);
     ar.field("detectinverted", &a.detectInverted, "Also find inverted (white on black) markers");
+    ar.field("secondlook", &a.secondLook,
+             "ArUco3: read the candidates OpenCV rejects again at full resolution (markers "
+             "OpenCV 4.6 fails to decode in its pyramid, and markers on paper with a narrow "
+             "quiet zone); costs time only where a candidate was rejected");
 
     if (!tracker.reading())
         return;

@@ -2,9 +2,8 @@
 // configured from ArucoOptions (dictionary, corner refinement, ArUco3 mode).
 #pragma once
 
-#include <thirdeye/tracking/MarkerDetector.hpp>
-
 #include <opencv2/aruco.hpp>
+#include <thirdeye/tracking/MarkerDetector.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
 
 namespace te {
@@ -25,6 +24,9 @@ struct EdgeCamera {
 /// corners when the fit is not possible or implausible. `scratch` is reused.
 bool refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& corners, double range,
                    const EdgeCamera* camera, std::vector<cv::Point2f>& scratch);
+
+/// errorCorrectionRate, or the dictionary's safe default when it is -1.
+double arucoErrorCorrectionRate(const ArucoOptions& options);
 
 /// The DetectorParameters that `options` describe (also used by the bench).
 cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& options);
@@ -57,7 +59,18 @@ private:
     cv::TermCriteria m_subpixCriteria;
     EdgeCamera m_camera;
     std::vector<cv::Point2f> m_edgePoints;
+    std::vector<std::vector<cv::Point2f>> m_rejected;
+    cv::Mat m_canonical, m_binary; // the second look's marker image
+    int m_secondLookFound = 0;     // markers the second look added (last frame)
     void refine(const cv::Mat& gray, CornerRefinement method);
+    void secondLook(const cv::Mat& gray, const cv::aruco::DetectorParameters& params,
+                    double minSide);
+    bool decodeAt(const cv::Mat& gray, std::vector<cv::Point2f>& c, int& id);
+
+public:
+    /// Markers the second look (ArucoOptions::secondLook) added in the last
+    /// detect() call: for tests and the benchmarks.
+    int secondLookFound() const { return m_secondLookFound; }
 };
 
 } // namespace te

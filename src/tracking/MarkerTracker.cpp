@@ -56,8 +56,8 @@ MarkerTracker::MarkerTracker(const TrackerOptions& options, CameraModel camera,
     for (int id : options.ids)
         if (id < 0 || id >= m_detector->idCount())
             throw Error("tracker.ids: id " + std::to_string(id) + " does not exist in " +
-                        m_detector->markerSet() +
-                        " (ids 0.." + std::to_string(m_detector->idCount() - 1) + ")");
+                        m_detector->markerSet() + " (ids 0.." +
+                        std::to_string(m_detector->idCount() - 1) + ")");
     // A model without a size (a calibration file without image_width/height)
     // gets one from the first frame.
     if (m_baseCamera.imageSize().width > 0)
@@ -248,6 +248,8 @@ bool MarkerTracker::solveMarker(const Detection& d, MarkerInfo& m) {
     m = MarkerInfo{};
     m.id = d.id;
     m.corners = d.corners;
+    m.hamming = d.hamming;
+    m.decisionMargin = d.decisionMargin;
     // Centre: intersection of the diagonals 0-2 and 1-3 (the projective centre).
     const cv::Point2f p = d.corners[0], r = d.corners[2] - d.corners[0];
     const cv::Point2f q = d.corners[1], s = d.corners[3] - d.corners[1];

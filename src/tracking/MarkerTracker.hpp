@@ -5,11 +5,10 @@
 // from makeTracker().
 #pragma once
 
-#include <thirdeye/tracking/MarkerDetector.hpp>
-
 #include <memory>
 #include <opencv2/aruco.hpp>
 #include <opencv2/aruco/charuco.hpp>
+#include <thirdeye/tracking/MarkerDetector.hpp>
 #include <thirdeye/tracking/PoseFilter.hpp>
 #include <thirdeye/tracking/Tracker.hpp>
 #include <vector>

@@ -154,7 +154,9 @@ struct GridContinuation {
 /// image: each ring of squares beyond is predicted from a homography of the
 /// nearest corner rows, and counts as the pattern continuing when at least
 /// 80 % of its squares are dark or light as the checker's parity says and
-/// its dark and light squares differ by at least half the board's contrast.
+/// its dark and light squares differ by at least 30 % of the board's contrast
+/// (the outer squares of a distorted photo are sampled partly off the
+/// square: 40-50 % is seen on OpenCV's 9x6 samples).
 GridContinuation chessboardContinuation(const cv::Mat& grey, cv::Size size,
                                         const std::vector<cv::Point2f>& corners);
 

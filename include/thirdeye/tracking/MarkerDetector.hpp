@@ -30,6 +30,11 @@ struct Detection {
     /// Top-left, top-right, bottom-right, bottom-left of the marker as
     /// printed, OpenCV pixel convention (centre of the top-left pixel at 0, 0).
     std::array<cv::Point2f, 4> corners{};
+    /// Bits corrected when decoding; -1 when the backend does not say.
+    int hamming = -1;
+    /// AprilTag's decision margin (mean distance of the data bits from the
+    /// threshold, grey levels; higher is surer); -1 when the backend has none.
+    float decisionMargin = -1;
 };
 
 class MarkerDetector {

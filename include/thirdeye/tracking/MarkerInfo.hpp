@@ -51,7 +51,11 @@ struct MarkerInfo {
     /// better fit); solutionCount is 2 except in degenerate cases.
     std::array<PoseSolution, 2> solutions{};
     int solutionCount = 0;
-    int chosen = 0;        // which solution rvec/tvec came from (before filtering)
+    int chosen = 0; // which solution rvec/tvec came from (before filtering)
+    /// Decoding quality from the backend: bits corrected (-1: not reported)
+    /// and AprilTag's decision margin (grey levels; -1: not reported).
+    int hamming = -1;
+    float decisionMargin = -1;
     bool filtered = false; // rvec/tvec/modelMatrix went through the pose filter
 };
 

@@ -70,9 +70,15 @@ struct ArucoOptions {
     int adaptiveThreshWinSizeMax = 0;
     int adaptiveThreshWinSizeStep = 0;
     double minMarkerPerimeterRate = 0.03; // of the larger image side
-    double errorCorrectionRate = 0.6;     // of the dictionary's correction capability
-    bool detectInverted = false;          // also white-on-black markers
-    int borderBits = 1;                   // from tracker.borderwidth (see docs/tracking.md)
+    /// Of the dictionary's correction capability; -1: 0 for
+    /// DICT_APRILTAG_16h5 and _25h9 (too few bits between codes: corrected
+    /// reads there are mostly false ids), OpenCV's 0.6 otherwise.
+    double errorCorrectionRate = -1;
+    bool detectInverted = false; // also white-on-black markers
+    /// ArUco3: the candidates detectMarkers rejects are read again at full
+    /// resolution from edge-refined corners (ArucoBackend.cpp says why).
+    bool secondLook = true;
+    int borderBits = 1; // from tracker.borderwidth (see docs/tracking.md)
 };
 
 /// AprilTag 3 (apriltag_detector_t fields in brackets).
@@ -83,7 +89,13 @@ struct AprilTagOptions {
     int threads = 1;                 // [nthreads]
     bool refineEdges = true;         // [refine_edges] snap edges to strong gradients
     double decodeSharpening = 0.25;  // [decode_sharpening]
-    int maxHamming = 1;              // bit errors corrected (apriltag_detector_add_family_bits)
+    /// Bit errors corrected (apriltag_detector_add_family_bits); -1: per
+    /// family, 0 for tag16h5 and tag25h9 (minimum Hamming distances 5 and 9
+    /// leave too little room: corrected decodes there are mostly false ids),
+    /// 1 otherwise.
+    int maxHamming = -1;
+    /// Detections with a lower decision margin are dropped (0: none).
+    double minDecisionMargin = 0;
 };
 
 struct PoseOptions {

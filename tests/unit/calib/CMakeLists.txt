@@ -26,12 +26,9 @@ if(TARGET thirdeye)
   add_test(NAME cli.calibrate.no-images
     COMMAND ${_e2e}/expect-error.sh "thirdeye calibrate: error: no images found"
     -- $<TARGET_FILE:thirdeye> calibrate ${_out}/nothing-here/*.jpg -o ${_out}/camera.yml)
-  set_tests_properties(cli.markers.board cli.markers.id-out-of-range cli.calibrate.no-images
-    PROPERTIES LABELS unit)
-endif()
-if(TARGET thirdeye)
   add_test(NAME cli.calibrate.auto-size-charuco
-    COMMAND thirdeye calibrate --pattern charuco --size auto ${CMAKE_CURRENT_BINARY_DIR}/cli -o ${CMAKE_CURRENT_BINARY_DIR}/cli/camera.yml)
-  set_tests_properties(cli.calibrate.auto-size-charuco PROPERTIES LABELS unit
-    PASS_REGULAR_EXPRESSION "thirdeye calibrate: error: --size auto finds a chessboard's size only")
+    COMMAND ${_e2e}/expect-error.sh "thirdeye calibrate: error: --size auto finds a chessboard's size only"
+    -- $<TARGET_FILE:thirdeye> calibrate --pattern charuco --size auto ${_out} -o ${_out}/camera.yml)
+  set_tests_properties(cli.markers.board cli.markers.id-out-of-range cli.calibrate.no-images
+    cli.calibrate.auto-size-charuco PROPERTIES LABELS unit)
 endif()

@@ -1,0 +1,138 @@
+// The pixel-phase sweep, sampled (bench_tracking_phase runs it whole): the
+// default aruco settings must find every marker OpenCV's default
+// detectMarkers finds, wherever it falls on the pixel grid; also the
+// reproductions of issue 12 and markers on paper with a narrow quiet zone.
+#include "PhaseSweep.hpp"
+
+#include <gtest/gtest.h>
+#include <thirdeye/config/Binder.hpp>
+#include <thirdeye/tracking/DetectorRegistry.hpp>
+#include <thirdeye/tracking/TrackerOptions.hpp>
+
+namespace te {
+namespace {
+
+std::unique_ptr<MarkerDetector> arucoDetector(const std::string& dict,
+                                              std::vector<std::string> more = {}) {
+    more.push_back("tracker.aruco.dictionary=" + dict);
+    return findDetectorBackend("aruco").create(optionsFrom<TrackerOptions>(more));
+}
+
+std::vector<Detection> openCvDefault(const cv::Mat& img, const std::string& dict) {
+    std::vector<std::vector<cv::Point2f>> corners;
+    std::vector<int> ids;
+    cv::aruco::detectMarkers(img, cv::aruco::getPredefinedDictionary(arucoDictionaryId(dict)),
+                             corners, ids, cv::aruco::DetectorParameters::create());
+    std::vector<Detection> out;
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        Detection d;
+        d.id = ids[i];
+        for (int k = 0; k < 4; ++k)
+            d.corners[static_cast<std::size_t>(k)] = corners[i][static_cast<std::size_t>(k)];
+        out.push_back(d);
+    }
+    return out;
+}
+
+// Issue 12: DICT_4X4_50 id 0 drawn at 102 px, pasted axis-aligned at
+// (x, 438) into 1920x1080 grey 205 was missed at x = 293 (and every 4th x);
+// a 196 px one at (958, 344) too. OpenCV 4.6 decodes ArUco3 candidates in a
+// pyramid level where they have about tau_c px; the second look reads them
+// at full resolution.
+TEST(PhaseSweep, IssueReproductionsAreFound) {
+    auto det = arucoDetector("DICT_4X4_50");
+    const auto dict = arucoDictionary("DICT_4X4_50");
+    struct Case {
+        int side, x0, x1, y;
+    };
+    for (const Case c : {Case{102, 289, 297, 438}, Case{196, 955, 961, 344}}) {
+        cv::Mat m;
+        cv::aruco::drawMarker(dict, 0, c.side, m, 1);
+        for (int x = c.x0; x <= c.x1; ++x) {
+            cv::Mat img(1080, 1920, CV_8UC1, cv::Scalar(205));
+            m.copyTo(img(cv::Rect(x, c.y, c.side, c.side)));
+            std::vector<Detection> out;
+            det->detect(img, 0, {0, 0}, out);
+            ASSERT_EQ(out.size(), 1u) << c.side << " px at x = " << x;
+            EXPECT_EQ(out[0].id, 0);
+            // Corners on the pasted square's outer pixel edges.
+            EXPECT_NEAR(out[0].corners[0].x, x - 0.5f, 0.3f) << x;
+            EXPECT_NEAR(out[0].corners[0].y, c.y - 0.5f, 0.3f) << x;
+            EXPECT_NEAR(out[0].corners[2].x, x + c.side - 0.5f, 0.3f) << x;
+        }
+    }
+}
+
+struct Tally {
+    int markers = 0, teMissed = 0, cvMissed = 0, cvOnly = 0, wrong = 0;
+};
+
+Tally sweepOnce(const std::string& dict, double side, sweep::Arrangement arr, sweep::Condition cond,
+                const std::vector<double>& angles) {
+    auto det = arucoDetector(dict);
+    sweep::Layout l{dict, side, arr, {1920, 1080}};
+    std::vector<cv::Point2d> offsets;
+    for (int i = 0; i < 8; ++i)
+        offsets.emplace_back(i / 8.0, ((i * 3) % 8) / 8.0);
+    Tally t;
+    unsigned seed = 1;
+    for (const auto& batch : sweep::placements(l, offsets, angles)) {
+        const cv::Mat img = sweep::render(l, batch, cond, seed++);
+        std::vector<Detection> te;
+        det->detect(img, 0, {0, 0}, te);
+        const auto cv = openCvDefault(img, dict);
+        std::vector<char> a(batch.size(), 0), b(batch.size(), 0);
+        for (const auto& d : te) {
+            const int m = sweep::matchPlaced(batch, d.id, d.corners, side);
+            if (m < 0)
+                ++t.wrong;
+            else
+                a[static_cast<std::size_t>(m)] = 1;
+        }
+        for (const auto& d : cv) {
+            const int m = sweep::matchPlaced(batch, d.id, d.corners, side);
+            if (m >= 0)
+                b[static_cast<std::size_t>(m)] = 1;
+        }
+        for (std::size_t i = 0; i < batch.size(); ++i) {
+            ++t.markers;
+            t.teMissed += a[i] ? 0 : 1;
+            t.cvMissed += b[i] ? 0 : 1;
+            if (b[i] && !a[i]) {
+                ++t.cvOnly;
+                ADD_FAILURE() << dict << " side " << side << " " << sweep::name(arr) << " "
+                              << sweep::name(cond) << ": missed at (" << batch[i].centre.x << ", "
+                              << batch[i].centre.y << ") turned " << batch[i].angle
+                              << " deg, which OpenCV's default finds";
+            }
+        }
+    }
+    return t;
+}
+
+TEST(PhaseSweep, SampledSweepHasNoMarkerOnlyOpenCvFinds) {
+    const std::vector<double> angles = {0, 5, 30, 60, 85};
+    for (const char* dict : {"DICT_4X4_50", "DICT_6X6_250"})
+        for (double side : {48.0, 102.0, 260.0})
+            for (auto cond : {sweep::Condition::Clean, sweep::Condition::Jpeg75}) {
+                const Tally t = sweepOnce(dict, side, sweep::Arrangement::Spaced, cond, angles);
+                EXPECT_EQ(t.markers, 40);
+                EXPECT_EQ(t.cvOnly, 0);
+                EXPECT_EQ(t.wrong, 0) << dict << " " << side;
+            }
+}
+
+// White paper cut 1/8 of the side around the marker, on a darker table:
+// OpenCV keeps the paper's outline and loses the marker; ThirdEye reads it.
+TEST(PhaseSweep, NarrowQuietZoneIsFound) {
+    for (double side : {102.0, 196.0}) {
+        const Tally t = sweepOnce("DICT_4X4_50", side, sweep::Arrangement::NarrowZone,
+                                  sweep::Condition::Clean, {0, 20, 45});
+        EXPECT_EQ(t.teMissed, 0) << side << " px; OpenCV's default missed " << t.cvMissed << " of "
+                                 << t.markers;
+        EXPECT_EQ(t.wrong, 0);
+    }
+}
+
+} // namespace
+} // namespace te
