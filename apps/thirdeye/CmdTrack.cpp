@@ -10,7 +10,8 @@
 // Each line: {"frame", "time", "fullSearch", "ms", "markers": [{"id",
 // "corners" [[x, y] x4], "center", "rvec", "tvec", "modelMatrix" (16 values,
 // column-major, marker -> OpenGL camera), "reprojectionError",
-// "ambiguous"}], "board": {...} or null}. Conventions: docs/tracking.md.
+// "ambiguous", "hamming", "decisionMargin" (-1: not reported by the backend)}], "board": {...} or
+// null}. Conventions: docs/tracking.md.
 // --output writes to a temporary file renamed into place when complete.
 // Progress goes to stderr while it is a terminal; --quiet drops it and the
 // summary; --summary-json FILE writes the summary as one JSON object
@@ -140,7 +141,9 @@ nlohmann::json frameJson(const Frame& f, const TrackingResult& r, bool haveBoard
                            {"tvec", vec(m.tvec)},
                            {"modelMatrix", mat(m.modelMatrix)},
                            {"reprojectionError", m.reprojectionError},
-                           {"ambiguous", m.ambiguous}});
+                           {"ambiguous", m.ambiguous},
+                           {"hamming", m.hamming},
+                           {"decisionMargin", m.decisionMargin}});
     }
     nlohmann::json board = nullptr;
     if (haveBoard) {

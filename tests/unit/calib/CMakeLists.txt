@@ -1,5 +1,5 @@
 te_add_test(te_calib_tests
-  SOURCES CalibratorTest.cpp MarkerSheetTest.cpp BoardSheetTest.cpp
+  SOURCES CalibratorTest.cpp MarkerSheetTest.cpp BoardSheetTest.cpp GridSizeTest.cpp
   LIBS thirdeye::calib thirdeye::markers thirdeye::config opencv_imgcodecs opencv_imgproc
        opencv_calib3d opencv_aruco opencv_videoio PkgConfig::apriltag
   LABELS unit)
@@ -26,6 +26,9 @@ if(TARGET thirdeye)
   add_test(NAME cli.calibrate.no-images
     COMMAND ${_e2e}/expect-error.sh "thirdeye calibrate: error: no images found"
     -- $<TARGET_FILE:thirdeye> calibrate ${_out}/nothing-here/*.jpg -o ${_out}/camera.yml)
+  add_test(NAME cli.calibrate.auto-size-charuco
+    COMMAND ${_e2e}/expect-error.sh "thirdeye calibrate: error: --size auto finds a chessboard's size only"
+    -- $<TARGET_FILE:thirdeye> calibrate --pattern charuco --size auto ${_out} -o ${_out}/camera.yml)
   set_tests_properties(cli.markers.board cli.markers.id-out-of-range cli.calibrate.no-images
-    PROPERTIES LABELS unit)
+    cli.calibrate.auto-size-charuco PROPERTIES LABELS unit)
 endif()
