@@ -4,13 +4,13 @@
 // as JSON, Markdown and SVG charts (docs/benchmarks.md).
 #include "Command.hpp"
 
+#include <bench/BenchRunner.hpp>
+#include <bench/Progress.hpp>
+#include <bench/Report.hpp>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
-#include <bench/BenchRunner.hpp>
-#include <bench/Progress.hpp>
-#include <bench/Report.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
 

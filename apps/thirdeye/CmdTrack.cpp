@@ -335,7 +335,7 @@ int runTrack(const TrackArgs& a) {
     out.commit();
 
     if (!a.summaryJson.empty())
-        writeSummaryJson(a.summaryJson, info.name, toString(trOpt.backend), frames, withMarkers,
+        writeSummaryJson(a.summaryJson, info.name, trOpt.backend.c_str(), frames, withMarkers,
                          trOpt.board.type != BoardType::None ? std::optional(boardFound)
                                                              : std::nullopt,
                          seen, stats, a.output);

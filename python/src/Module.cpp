@@ -5,8 +5,8 @@
 
 #include <filesystem>
 #include <thirdeye/core/CameraIntrinsics.hpp>
-#include <thirdeye/input/InputOptions.hpp>
 #include <thirdeye/core/CameraModel.hpp>
+#include <thirdeye/input/InputOptions.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
 
 namespace tepy {

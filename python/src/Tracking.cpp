@@ -5,8 +5,8 @@
 
 #include <chrono>
 #include <mutex>
-#include <thirdeye/input/Frame.hpp>
 #include <thirdeye/core/CameraModel.hpp>
+#include <thirdeye/input/Frame.hpp>
 #include <thirdeye/tracking/Tracker.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
 
@@ -317,9 +317,7 @@ filter assumes tracker.filter.rate frames per second).)doc")
         .def_property_readonly(
             "config", [](const PyTracker& t) { return t.config; },
             "The configuration in use: input and tracker groups, defaults filled (a copy).")
-        .def_property_readonly(
-            "backend",
-            [](const PyTracker& t) { return t.options.backend; })
+        .def_property_readonly("backend", [](const PyTracker& t) { return t.options.backend; })
         .def_property_readonly(
             "last_track_seconds", [](const PyTracker& t) { return t.lastSeconds; },
             "Seconds the C++ tracker took in the last track() call, measured inside it "

@@ -43,8 +43,8 @@ struct App::State {
     bool outputValid = false;
 
     Stats stats;
-    Stats::StageId input{}, conversion{}, tracking{}, upload{}, renderStage{},
-        readback{}, outputStage{}, present{}, wait{};
+    Stats::StageId input{}, conversion{}, tracking{}, upload{}, renderStage{}, readback{},
+        outputStage{}, present{}, wait{};
     double insideRender = 0; // conversion + upload ms spent inside render()
     double lastUploadMs = 0; // of the last drawBackground()
 
@@ -54,8 +54,7 @@ struct App::State {
     std::optional<std::filesystem::path> screenshot;
     int screenshotCount = 0;
     std::int64_t framesRendered = 0;
-    double lastStep = 0, fps = 0, minInterval = 0, titleTime = 0, startTime = 0,
-           reloadTime = 0;
+    double lastStep = 0, fps = 0, minInterval = 0, titleTime = 0, startTime = 0, reloadTime = 0;
 };
 
 } // namespace te

@@ -107,9 +107,7 @@ public:
         return m_panel && m_panel->mouseButton(b, pressed);
     }
     bool scroll(double dx, double dy) override { return m_panel && m_panel->scroll(dx, dy); }
-    bool key(Key k, KeyAction a, int mods) override {
-        return m_panel && m_panel->key(k, a, mods);
-    }
+    bool key(Key k, KeyAction a, int mods) override { return m_panel && m_panel->key(k, a, mods); }
 
 private:
     std::unique_ptr<ParameterPanel> m_model;
@@ -127,7 +125,7 @@ struct EffectsScene::Impl {
     SceneObject object;
     SceneAnchor anchor;
     PanelHost panel;
-    std::unique_ptr<ShadowedScene> shadowed;  // Effect::Shadow
+    std::unique_ptr<ShadowedScene> shadowed;   // Effect::Shadow
     std::unique_ptr<RefractionRenderer> glass; // Effect::Refraction
     LightEstimator light;
     CameraModel camera;

@@ -1,5 +1,5 @@
-#include <opencv2/calib3d.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <opencv2/calib3d.hpp>
 #include <thirdeye/config/Binder.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/scene/SceneAnchor.hpp>
@@ -55,8 +55,8 @@ void SceneAnchor::configure(const ParameterList& c, const CameraModel& camera, c
     m_fixed = flip * m;
 }
 
-bool SceneAnchor::update(const std::vector<MarkerInfo>& markers, const BoardPose& board, glm::mat4& view,
-            std::vector<glm::mat4>& placements) const {
+bool SceneAnchor::update(const std::vector<MarkerInfo>& markers, const BoardPose& board,
+                         glm::mat4& view, std::vector<glm::mat4>& placements) const {
     placements.clear(); // keeps capacity
     if (m_fixed) {
         view = *m_fixed;

@@ -41,8 +41,7 @@ void SceneObject::load(const ParameterList& c) {
     const glm::vec2 at = offset.size() >= 2 ? glm::vec2(offset[0], offset[1]) : glm::vec2(0);
     place = glm::translate(glm::mat4(1), {at.x, at.y, o.lift});
     fit = glm::scale(glm::mat4(1), glm::vec3(scale)) *
-          glm::translate(glm::mat4(1), -glm::vec3(ob.center().x, ob.center().y, ob.min.z)) *
-          orient;
+          glm::translate(glm::mat4(1), -glm::vec3(ob.center().x, ob.center().y, ob.min.z)) * orient;
     model = Model(data);
     bounds = worldBounds(data.bounds(), place * fit);
     spin = glm::radians(o.spin);

@@ -1,7 +1,7 @@
 #include <algorithm>
+#include <bench/BenchApp.hpp>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
-#include <bench/BenchApp.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/render/GlState.hpp>
 

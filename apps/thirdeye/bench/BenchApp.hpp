@@ -20,9 +20,9 @@
 #include <string>
 #include <thirdeye/app/App.hpp>
 #include <thirdeye/core/EnumNames.hpp>
-#include <thirdeye/render/Model.hpp>
 #include <thirdeye/effects/gl/LitPass.hpp>
 #include <thirdeye/effects/gl/ShadowMap.hpp>
+#include <thirdeye/render/Model.hpp>
 #include <vector>
 
 namespace te {

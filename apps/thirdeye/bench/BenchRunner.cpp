@@ -1,7 +1,7 @@
 #include <algorithm>
-#include <cmath>
 #include <bench/BenchRunner.hpp>
 #include <bench/SystemInfo.hpp>
+#include <cmath>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Stats.hpp>
 

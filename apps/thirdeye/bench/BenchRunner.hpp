@@ -5,12 +5,12 @@
 // each run measures a fixed number of frames or a fixed duration.
 #pragma once
 
+#include <bench/BenchApp.hpp>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <opencv2/core/types.hpp>
 #include <string>
-#include <bench/BenchApp.hpp>
 #include <vector>
 
 namespace te::bench {

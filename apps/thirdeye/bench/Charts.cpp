@@ -1,10 +1,10 @@
 // The two SVG charts, drawn by hand: plain shapes and text, readable
 // without any script or font beyond sans-serif.
 #include <algorithm>
+#include <bench/Report.hpp>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
-#include <bench/Report.hpp>
 
 namespace te::bench {
 

@@ -1,8 +1,8 @@
 // Colour conversion of one NV21 frame (what Android-style cameras deliver)
 // to RGBA (what the background uploads), each path timed the same way.
+#include <bench/BenchRunner.hpp>
 #include <functional>
 #include <opencv2/imgproc.hpp>
-#include <bench/BenchRunner.hpp>
 #include <thirdeye/core/Stats.hpp>
 #include <thirdeye/input/ParallelConverter.hpp>
 #include <thirdeye/input/PixelConversion.hpp>

@@ -1,7 +1,7 @@
 #include <algorithm>
+#include <bench/Progress.hpp>
 #include <cstdio>
 #include <string>
-#include <bench/Progress.hpp>
 #include <thirdeye/core/Stats.hpp>
 #include <unistd.h>
 

@@ -1,7 +1,7 @@
 // The Markdown tables of bench.md.
+#include <bench/Report.hpp>
 #include <cstdio>
 #include <sstream>
-#include <bench/Report.hpp>
 
 namespace te::bench {
 

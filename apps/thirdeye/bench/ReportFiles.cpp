@@ -1,5 +1,5 @@
-#include <thirdeye/app/Sink.hpp>
 #include <bench/Report.hpp>
+#include <thirdeye/app/Sink.hpp>
 #include <thirdeye/core/AtomicFile.hpp>
 
 namespace te::bench {

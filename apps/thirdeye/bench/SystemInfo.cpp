@@ -1,6 +1,6 @@
+#include <bench/SystemInfo.hpp>
 #include <fstream>
 #include <string>
-#include <bench/SystemInfo.hpp>
 #include <thread>
 
 #ifndef THIRDEYE_GIT_REVISION

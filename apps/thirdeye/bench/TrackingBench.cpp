@@ -3,10 +3,10 @@
 // approach of bench/tracking/SpeedBench.cpp in a smaller form: the same
 // synthetic orbit video for every setting, interleaved frame by frame so
 // load changes hit every setting alike; ratios from this run only.
+#include <bench/BenchRunner.hpp>
 #include <memory>
 #include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
-#include <bench/BenchRunner.hpp>
 #include <thirdeye/config/Binder.hpp>
 #include <thirdeye/core/Stats.hpp>
 #include <thirdeye/input/SyntheticScene.hpp>

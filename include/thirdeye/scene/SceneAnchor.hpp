@@ -14,8 +14,8 @@
 #include <glm/vec2.hpp>
 #include <optional>
 #include <thirdeye/config/ParameterList.hpp>
-#include <thirdeye/markers/Board.hpp>
 #include <thirdeye/core/CameraModel.hpp>
+#include <thirdeye/markers/Board.hpp>
 #include <thirdeye/tracking/MarkerInfo.hpp>
 #include <vector>
 

@@ -20,8 +20,8 @@
 
 #include <glm/mat4x4.hpp>
 #include <memory>
-#include <thirdeye/input/Frame.hpp>
 #include <thirdeye/core/CameraModel.hpp>
+#include <thirdeye/input/Frame.hpp>
 #include <thirdeye/tracking/MarkerDetector.hpp>
 #include <thirdeye/tracking/MarkerInfo.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>

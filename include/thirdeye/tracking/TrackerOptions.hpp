@@ -19,9 +19,9 @@
 #include <string>
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/config/Schema.hpp>
+#include <thirdeye/core/CameraModel.hpp>
 #include <thirdeye/core/EnumNames.hpp>
 #include <thirdeye/markers/Board.hpp>
-#include <thirdeye/core/CameraModel.hpp>
 #include <thirdeye/tracking/PoseFilter.hpp>
 #include <vector>
 

@@ -1,5 +1,4 @@
 #include <render/Gl.hpp>
-
 #include <thirdeye/core/Stats.hpp>
 #include <thirdeye/effects/gl/EnvironmentCube.hpp>
 

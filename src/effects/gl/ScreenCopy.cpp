@@ -1,6 +1,5 @@
-#include <render/Gl.hpp>
-
 #include <cassert>
+#include <render/Gl.hpp>
 #include <thirdeye/effects/gl/ScreenCopy.hpp>
 
 namespace te {

@@ -1,4 +1,3 @@
-#include <render/Gl.hpp>
 #include "EffectsShaders.hpp"
 
 #include <algorithm>
@@ -7,8 +6,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 #include <limits>
-#include <thirdeye/render/GlState.hpp>
+#include <render/Gl.hpp>
 #include <thirdeye/effects/gl/ShadowCatcher.hpp>
+#include <thirdeye/render/GlState.hpp>
 
 namespace te {
 

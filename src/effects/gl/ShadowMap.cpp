@@ -1,4 +1,3 @@
-#include <render/Gl.hpp>
 #include "EffectsShaders.hpp"
 #include "Units.hpp"
 
@@ -6,6 +5,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <render/Gl.hpp>
 #include <thirdeye/effects/PoissonDisk.hpp>
 #include <thirdeye/effects/gl/ShadowMap.hpp>
 

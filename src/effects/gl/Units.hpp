@@ -4,7 +4,6 @@
 #pragma once
 
 #include <render/Gl.hpp>
-
 #include <thirdeye/render/Texture.hpp>
 
 namespace te::detail {

@@ -1,11 +1,10 @@
-#include <render/Gl.hpp>
-
 #include <algorithm>
 #include <backends/imgui_impl_opengl3.h>
 #include <cmath>
 #include <imgui.h>
 #include <imgui_stdlib.h>
 #include <map>
+#include <render/Gl.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/ui/gl/TuningPanel.hpp>
 

@@ -9,12 +9,12 @@
 // "allocates nothing". malloc() calls made by C libraries (Mesa,
 // libapriltag) are not operator new and are not counted.
 #include <atomic>
+#include <bench/BenchApp.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <gtest/gtest.h>
 #include <new>
-#include <bench/BenchApp.hpp>
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/config/Schema.hpp>
 #include <thirdeye/core/Stats.hpp>

@@ -10,10 +10,10 @@
 #include <memory>
 #include <opencv2/core.hpp>
 #include <optional>
+#include <thirdeye/core/CameraModel.hpp>
 #include <thirdeye/render/Background.hpp>
 #include <thirdeye/render/Framebuffer.hpp>
 #include <thirdeye/render/GlState.hpp>
-#include <thirdeye/core/CameraModel.hpp>
 
 namespace te::test {
 

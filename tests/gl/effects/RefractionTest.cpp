@@ -5,8 +5,8 @@
 #include <glm/geometric.hpp>
 #include <iostream>
 #include <opencv2/imgproc.hpp>
-#include <thirdeye/render/Model.hpp>
 #include <thirdeye/effects/gl/RefractionRenderer.hpp>
+#include <thirdeye/render/Model.hpp>
 
 using namespace te;
 using namespace te::test;

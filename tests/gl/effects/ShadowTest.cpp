@@ -4,10 +4,10 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <opencv2/imgproc.hpp>
-#include <thirdeye/render/Model.hpp>
 #include <thirdeye/effects/gl/LitPass.hpp>
 #include <thirdeye/effects/gl/ShadowCatcher.hpp>
 #include <thirdeye/effects/gl/ShadowMap.hpp>
+#include <thirdeye/render/Model.hpp>
 
 using namespace te;
 using namespace te::test;

@@ -1,9 +1,9 @@
 // The bench's Markdown and SVG outputs from a hand-made result document:
 // no GL, no timing — only what the files contain.
+#include <bench/Report.hpp>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
-#include <bench/Report.hpp>
 #include <thirdeye/core/Error.hpp>
 
 using namespace te::bench;

@@ -13,11 +13,11 @@
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
-#include <thirdeye/markers/MarkerFamily.hpp>
 #include <thirdeye/calib/SheetLayout.hpp>
 #include <thirdeye/calib/SheetWriter.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
+#include <thirdeye/markers/MarkerFamily.hpp>
 
 using te::test::ScratchDir;
 using ::testing::HasSubstr;

@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <thirdeye/core/CameraModel.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
-#include <thirdeye/core/CameraModel.hpp>
 
 namespace te {
 namespace {

@@ -24,12 +24,12 @@
 #include <glm/mat4x4.hpp>
 #include <opencv2/core.hpp>
 #include <thirdeye/effects/EffectsOptions.hpp>
+#include <thirdeye/effects/gl/EnvironmentCube.hpp>
+#include <thirdeye/effects/gl/ScreenCopy.hpp>
 #include <thirdeye/render/GlState.hpp>
 #include <thirdeye/render/Mesh.hpp>
 #include <thirdeye/render/Model.hpp>
 #include <thirdeye/render/Shader.hpp>
-#include <thirdeye/effects/gl/EnvironmentCube.hpp>
-#include <thirdeye/effects/gl/ScreenCopy.hpp>
 
 namespace te {
 

@@ -22,9 +22,9 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <thirdeye/effects/gl/ShadowMap.hpp>
 #include <thirdeye/render/Mesh.hpp>
 #include <thirdeye/render/Shader.hpp>
-#include <thirdeye/effects/gl/ShadowMap.hpp>
 
 namespace te {
 

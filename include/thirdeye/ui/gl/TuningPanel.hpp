@@ -24,8 +24,8 @@
 #include <opencv2/core/types.hpp>
 #include <string>
 #include <thirdeye/core/Stats.hpp>
-#include <thirdeye/ui/ParameterPanel.hpp>
 #include <thirdeye/platform/Events.hpp>
+#include <thirdeye/ui/ParameterPanel.hpp>
 
 namespace te {
 
