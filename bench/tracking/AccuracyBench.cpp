@@ -9,8 +9,7 @@
 //   noise of the pose.
 //
 //   bench_tracking_accuracy [--quick] [--frames N]
-#include "BenchCommon.hpp"
-
+#include <bench/TrackingCommon.hpp>
 #include <cmath>
 #include <cstdio>
 

@@ -1,9 +1,11 @@
+# Built on the harness of `thirdeye bench` (apps/thirdeye/bench): the
+# settings, sequences and the OpenCV baseline are its TrackingCommon.hpp.
 te_add_executable(bench_tracking_speed SOURCES SpeedBench.cpp
-  LIBS thirdeye::tracking thirdeye::input)
+  LIBS te_bench_harness thirdeye::tracking thirdeye::input)
 te_add_executable(bench_tracking_accuracy SOURCES AccuracyBench.cpp
-  LIBS thirdeye::tracking thirdeye::input)
+  LIBS te_bench_harness thirdeye::tracking thirdeye::input)
 te_add_executable(bench_tracking_phase SOURCES PhaseSweepBench.cpp
-  LIBS thirdeye::tracking thirdeye::input opencv_imgcodecs)
+  LIBS te_bench_harness thirdeye::tracking thirdeye::input opencv_imgcodecs)
 
 if(THIRDEYE_BUILD_TESTS)
   # Each sequence and setting with its figures (tests/bench/expect-figures.sh).

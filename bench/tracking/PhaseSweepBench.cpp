@@ -12,9 +12,9 @@
 // goal: none).
 //
 //   bench_tracking_phase [--quick] [--dict DICT_4X4_50]
-#include "BenchCommon.hpp"
 #include "PhaseSweep.hpp"
 
+#include <bench/TrackingCommon.hpp>
 #include <chrono>
 #include <cstdio>
 #include <map>

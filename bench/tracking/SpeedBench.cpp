@@ -13,8 +13,7 @@
 // (default 1). Times are per frame: the process's CPU time (what the work
 // costs; the ratios' main figure) and wall time; "detect" and "pose" are the
 // tracker's own split (wall, ms).
-#include "BenchCommon.hpp"
-
+#include <bench/TrackingCommon.hpp>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -45,58 +44,7 @@ struct Timer {
     double cpuMsSince() const { return cpuMs() - cpu; }
 };
 
-struct Sequence {
-    std::string name;
-    std::vector<Frame> frames;
-    CameraIntrinsics camera;
-    double markerSize = 0.05;
-};
-
-Sequence render(const std::string& name, const SyntheticOptions& o, int n) {
-    Sequence s;
-    s.name = name;
-    SyntheticScene scene(o);
-    s.camera = scene.camera();
-    s.markerSize = o.markerSize;
-    s.frames.resize(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-        scene.render(i, s.frames[static_cast<std::size_t>(i)]);
-        s.frames[static_cast<std::size_t>(i)].pixels =
-            s.frames[static_cast<std::size_t>(i)].pixels.clone();
-    }
-    return s;
-}
-
-// The baseline: what an OpenCV user writes — default detectMarkers, then one
-// IPPE_SQUARE pose per marker.
-class Baseline {
-public:
-    Baseline(const CameraIntrinsics& cam, double side, const std::string& dictionary)
-        : m_dict(cv::aruco::getPredefinedDictionary(arucoDictionaryId(dictionary))),
-          m_params(cv::aruco::DetectorParameters::create()), m_K(cam.K),
-          m_D(cam.distortion.clone()) {
-        const auto obj = markerObjectPoints(side);
-        m_obj.assign(obj.begin(), obj.end());
-    }
-    const std::vector<int>& run(const Frame& f) {
-        m_corners.clear();
-        m_ids.clear();
-        cv::aruco::detectMarkers(f.pixels, m_dict, m_corners, m_ids, m_params);
-        for (const auto& c : m_corners) {
-            cv::Vec3d r, t;
-            cv::solvePnP(m_obj, c, m_K, m_D, r, t, false, cv::SOLVEPNP_IPPE_SQUARE);
-        }
-        return m_ids;
-    }
-
-private:
-    cv::Ptr<cv::aruco::Dictionary> m_dict;
-    cv::Ptr<cv::aruco::DetectorParameters> m_params;
-    cv::Mat m_K, m_D;
-    std::vector<cv::Point3f> m_obj;
-    std::vector<std::vector<cv::Point2f>> m_corners;
-    std::vector<int> m_ids;
-};
+using bench::Sequence;
 
 struct Result {
     std::string name;
@@ -119,7 +67,7 @@ std::vector<Result> measure(const Sequence& seq, const std::vector<bench::Settin
                             int repeats) {
     std::vector<Result> results(settings.size() + 1);
     results[0].name = "OpenCV detectMarkers, default parameters (baseline)";
-    Baseline baseline(seq.camera, seq.markerSize, "DICT_6X6_250");
+    bench::OpenCvBaseline baseline(seq.camera, seq.markerSize, "DICT_6X6_250");
     std::vector<std::unique_ptr<Tracker>> trackers;
     for (std::size_t i = 0; i < settings.size(); ++i) {
         results[i + 1].name = settings[i].name;
@@ -196,9 +144,10 @@ int main(int argc, char** argv) {
                 "detection + pose per frame; cpu = the process CPU time, wall = elapsed\n",
                 threads, repeats);
 
-    const Sequence sweep =
-        render("sweep (still images)", bench::sweepScene(size, "DICT_6X6_250"), frames);
-    const Sequence orbit = render("orbit (video)", bench::orbitScene(size, "DICT_6X6_250"), frames);
+    const Sequence sweep = bench::renderSequence("sweep (still images)",
+                                                 bench::sweepScene(size, "DICT_6X6_250"), frames);
+    const Sequence orbit =
+        bench::renderSequence("orbit (video)", bench::orbitScene(size, "DICT_6X6_250"), frames);
 
     const std::vector<bench::Setting> still = {
         {"ThirdEye default (aruco, ArUco3 minmarkersize 0.025, edges)", {}},
@@ -220,8 +169,8 @@ int main(int argc, char** argv) {
     // AprilTag runs on the same views drawn with tag36h11 codes; its
     // speed-up is against the baseline on the ArUco sweep above.
     {
-        const Sequence tags =
-            render("sweep, tag36h11 codes", bench::sweepScene(size, "DICT_APRILTAG_36h11"), frames);
+        const Sequence tags = bench::renderSequence(
+            "sweep, tag36h11 codes", bench::sweepScene(size, "DICT_APRILTAG_36h11"), frames);
         const std::vector<bench::Setting> april = {
             {"AprilTag default (decimate 2, refine edges)", {"tracker.backend=apriltag"}},
             {"AprilTag decimate 4",

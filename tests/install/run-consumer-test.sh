@@ -28,7 +28,8 @@ consumer() { # <name> <source> [cmake args...]
 
 if [ "$mode" = shared ]; then
   cmake -S "$tree" -B "$work/lib" -G Ninja -DBUILD_SHARED_LIBS=ON -DTHIRDEYE_BUILD_APPS=OFF \
-        -DTHIRDEYE_BUILD_TESTS=OFF -DTHIRDEYE_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DTHIRDEYE_BUILD_TESTS=OFF -DTHIRDEYE_BUILD_BENCHMARKS=OFF -DTHIRDEYE_PYTHON=OFF \
+        -DCMAKE_BUILD_TYPE=Release \
         -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_CXX_FLAGS="$flags" >"$work/lib.configure.log" 2>&1 \
     || { cat "$work/lib.configure.log"; fail "shared: configure"; }
   cmake --build "$work/lib" >"$work/lib.build.log" 2>&1 || { tail -50 "$work/lib.build.log"; fail "shared: build"; }

@@ -88,27 +88,12 @@ int falseIds(const std::string& backend, const std::vector<std::string>& overrid
     return n;
 }
 
-// Open (issue 12), excluded below and kept in DISABLED_KnownFalseIds: every
+// Open (issue 12; docs/tracking.md), excluded below: every
 // DICT_4X4_* reads id 17 on the masked desk photo with 0 bits corrected (a
 // real pattern there is a valid 4x4 code; OpenCV's default reads it too),
 // and tag16h5 reads id 4 on uniform noise even at maxhamming 0.
 bool knownOpen(const std::string& set) {
     return set.rfind("DICT_4X4_", 0) == 0 || set == "tag16h5";
-}
-
-TEST(FalsePositive, DISABLED_KnownFalseIds) {
-    const auto imgs = images();
-    for (const char* dict : {"DICT_4X4_50", "DICT_4X4_1000"}) {
-        std::string where;
-        EXPECT_EQ(falseIds("aruco", {std::string("tracker.aruco.dictionary=") + dict}, imgs, where),
-                  0)
-            << dict << ":" << where;
-    }
-    std::string where;
-    EXPECT_EQ(falseIds("apriltag", {"tracker.backend=apriltag", "tracker.apriltag.family=tag16h5"},
-                       imgs, where),
-              0)
-        << where;
 }
 
 TEST(FalsePositive, NoIdsOnMarkerFreeImagesWithDefaults) {

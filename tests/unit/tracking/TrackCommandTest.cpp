@@ -101,7 +101,9 @@ TEST(TrackCommandTest, ErrorsNameTheCause) {
     EXPECT_THAT(r.out, HasSubstr("/nonexistent/photo.jpg"));
     r = run("--frames 1 --set tracker.calibrationfile=/nonexistent/cam.yml");
     EXPECT_EQ(r.rc, 1);
-    EXPECT_THAT(r.out, HasSubstr("tracker.calibrationfile: '/nonexistent/cam.yml': no such file"));
+    EXPECT_THAT(
+        r.out,
+        HasSubstr("tracker.calibrationfile: cannot open '/nonexistent/cam.yml': no such file"));
     r = run("--frames 1 --set tracker.aruco.dictionary=DICT_9X9_1");
     EXPECT_EQ(r.rc, 1);
     EXPECT_THAT(r.out, HasSubstr("DICT_6X6_250"));

@@ -1,9 +1,13 @@
-// Shared pieces of the tracking benchmarks: tracker settings by name (each a
-// list of --set style overrides on the schema defaults), synthetic sequences,
-// and matching detections against the ground truth.
+// Shared pieces of the tracking benchmarks (`thirdeye bench` and the
+// programs in bench/tracking): tracker settings by name (each a list of
+// --set style overrides on the schema defaults), synthetic sequences, the
+// OpenCV baseline every ratio is measured against, and matching detections
+// against the ground truth.
 #pragma once
 
 #include <cstdio>
+#include <opencv2/aruco.hpp>
+#include <opencv2/calib3d.hpp>
 #include <string>
 #include <thirdeye/config/Binder.hpp>
 #include <thirdeye/core/Stats.hpp>
@@ -56,6 +60,62 @@ inline SyntheticOptions orbitScene(cv::Size size, const std::string& dictionary)
     o.trajectory.period = 120;
     return o;
 }
+
+/// Frames rendered once and kept (the scene reuses its buffer), with the
+/// camera and marker size they were rendered with.
+struct Sequence {
+    std::string name;
+    std::vector<Frame> frames;
+    CameraIntrinsics camera;
+    double markerSize = 0.05;
+};
+
+inline Sequence renderSequence(const std::string& name, const SyntheticOptions& o, int n) {
+    Sequence s;
+    s.name = name;
+    SyntheticScene scene(o);
+    s.camera = scene.camera();
+    s.markerSize = o.markerSize;
+    s.frames.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        Frame& f = s.frames[static_cast<std::size_t>(i)];
+        scene.render(i, f);
+        f.pixels = f.pixels.clone();
+    }
+    return s;
+}
+
+/// The baseline: what an OpenCV user writes — default detectMarkers, then
+/// one IPPE_SQUARE pose per marker.
+class OpenCvBaseline {
+public:
+    OpenCvBaseline(const CameraIntrinsics& cam, double side, const std::string& dictionary)
+        : m_dict(cv::aruco::getPredefinedDictionary(arucoDictionaryId(dictionary))),
+          m_params(cv::aruco::DetectorParameters::create()), m_K(cam.K),
+          m_D(cam.distortion.clone()) {
+        const auto obj = markerObjectPoints(side);
+        m_obj.assign(obj.begin(), obj.end());
+    }
+    /// The ids found in `f` (valid until the next call).
+    const std::vector<int>& run(const Frame& f) {
+        m_corners.clear();
+        m_ids.clear();
+        cv::aruco::detectMarkers(f.pixels, m_dict, m_corners, m_ids, m_params);
+        for (const auto& c : m_corners) {
+            cv::Vec3d r, t;
+            cv::solvePnP(m_obj, c, m_K, m_D, r, t, false, cv::SOLVEPNP_IPPE_SQUARE);
+        }
+        return m_ids;
+    }
+
+private:
+    cv::Ptr<cv::aruco::Dictionary> m_dict;
+    cv::Ptr<cv::aruco::DetectorParameters> m_params;
+    cv::Mat m_K, m_D;
+    std::vector<cv::Point3f> m_obj;
+    std::vector<std::vector<cv::Point2f>> m_corners;
+    std::vector<int> m_ids;
+};
 
 struct Match {
     int expected = 0, found = 0, falsePositives = 0;
