@@ -1,10 +1,16 @@
-// Shared by the loader fuzzers whose loaders read from a path: the input is
-// written to a file in a private folder (with a sibling that a confined
-// loader must never read), and the loader may only throw te::Error.
+// Shared by the loader fuzzers: the input is written to a file in a private
+// folder (with a sibling that a confined loader must never read), and the
+// loader may only throw te::Error.
+//
+// The loaders' caps (te::limits()) are lowered so that whatever a loader
+// accepts fits well inside run-fuzzers' -rss_limit_mb=2048 under ASan: an
+// input that still runs out of memory (or time) found a missing bound, not a
+// large but legal model. A cap set in the environment wins.
 #pragma once
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -12,11 +18,23 @@
 
 namespace te::fuzz {
 
+inline void lowerCaps() {
+    ::setenv("THIRDEYE_MAX_MODEL_VERTICES", "1000000", 0); // ~100 MiB of mesh at most
+    ::setenv("THIRDEYE_MAX_MODEL_INSTANCES", "10000", 0);
+    ::setenv("THIRDEYE_MAX_IMAGE_PIXELS", "4000000", 0); // 16 MiB as RGBA
+}
+
 inline std::filesystem::path folder() {
     static const std::filesystem::path dir = [] {
         auto d = std::filesystem::temp_directory_path() /
                  ("te-fuzz-" + std::to_string(::getpid())) / "in";
         std::filesystem::create_directories(d);
+        std::atexit([] {
+            std::error_code ec;
+            std::filesystem::remove_all(std::filesystem::temp_directory_path() /
+                                            ("te-fuzz-" + std::to_string(::getpid())),
+                                        ec);
+        });
         // Targets a hostile reference might name: "../outside.bin" must never be read.
         std::ofstream(d.parent_path() / "outside.bin") << "OUTSIDE";
         return d;
@@ -33,3 +51,9 @@ inline std::filesystem::path writeInput(const std::string& name, const std::uint
 }
 
 } // namespace te::fuzz
+
+// libFuzzer calls this once before the first input.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    te::fuzz::lowerCaps();
+    return 0;
+}

@@ -1,5 +1,7 @@
 // Fuzzes image decoding as the input sources, the calibrator and the model
 // loaders do it (te::decodeImage: header checks and the pixel cap first).
+#include "FileFuzzer.hpp"
+
 #include <cstdint>
 #include <opencv2/imgcodecs.hpp>
 #include <span>
