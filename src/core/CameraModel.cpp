@@ -10,6 +10,7 @@
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/InputFile.hpp>
 #include <thirdeye/core/Log.hpp>
+#include <vector>
 
 namespace te {
 namespace {
@@ -31,10 +32,38 @@ cv::FileNode findNode(const cv::FileStorage& fs, std::initializer_list<const cha
     return {};
 }
 
+// OpenCV allocates a !!opencv-matrix as its rows x cols (or `sizes`) declare
+// before it counts the data: a 7-line file declaring 30000x30000 cost 7.2 GB.
+// A calibration matrix is small, so the declared size is bounded first.
+void checkDeclaredSize(const cv::FileNode& node, const std::string& what) {
+    constexpr double kMaxValues = 64;
+    std::vector<cv::FileNode> dims;
+    if (const cv::FileNode sizes = node["sizes"]; sizes.isSeq()) {
+        for (const auto& d : sizes)
+            dims.push_back(d);
+    } else {
+        dims = {node["rows"], node["cols"]};
+    }
+    double values = 1;
+    std::string shown;
+    for (const auto& d : dims) {
+        // Not a positive number: OpenCV makes nothing of it (or refuses it).
+        const double v = d.isInt() || d.isReal() ? static_cast<double>(d) : 0;
+        shown += (shown.empty() ? "" : "x") +
+                 (d.isInt() ? std::to_string(static_cast<int>(d)) : std::to_string(v));
+        if (v >= 1)
+            values *= v;
+    }
+    if (values > kMaxValues)
+        throw Error(what + " declares " + shown + " values; a calibration matrix holds at most " +
+                    std::to_string(static_cast<int>(kMaxValues)));
+}
+
 cv::Mat readMatrix(const cv::FileNode& node, const std::string& what) {
     cv::Mat m;
     try {
         if (node.isMap()) {
+            checkDeclaredSize(node, what);
             node >> m;
         } else if (node.isSeq()) { // a plain list of numbers
             std::vector<double> v;

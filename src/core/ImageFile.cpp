@@ -77,9 +77,11 @@ std::optional<ImageHeader> pnm(Bytes b) {
             }
             break;
         }
+        // Every digit is read (OpenCV reads them all too); the value
+        // saturates far above any cap instead of wrapping or stopping short.
         std::size_t digits = 0;
-        while (i < b.size() && b[i] >= '0' && b[i] <= '9' && digits < 12) {
-            out = out * 10 + (b[i++] - '0');
+        while (i < b.size() && b[i] >= '0' && b[i] <= '9') {
+            out = std::min<std::uint64_t>(out * 10 + (b[i++] - '0'), 1ull << 40);
             ++digits;
         }
         if (digits == 0)
@@ -100,11 +102,18 @@ std::optional<ImageHeader> tiff(Bytes b) {
     for (std::size_t e = 0; e < n && ifd + 2 + 12 * (e + 1) <= b.size(); ++e) {
         const std::size_t at = ifd + 2 + 12 * e;
         const unsigned tag = u16(at), type = u16(at + 2);
-        const std::uint64_t value = type == 3 ? u16(at + 8) : u32(at + 8);
-        if (tag == 256)
-            h.width = value;
-        else if (tag == 257)
-            h.height = value;
+        if (tag != 256 && tag != 257)
+            continue;
+        // libtiff takes a width or height of one (S)BYTE, (S)SHORT or (S)LONG,
+        // stored in the entry; anything else (a LONG8 at an offset) is not
+        // read here, so the file is not decoded.
+        if (u32(at + 4) != 1 ||
+            (type != 1 && type != 3 && type != 4 && type != 6 && type != 8 && type != 9))
+            return std::nullopt;
+        const std::uint64_t value = type == 3 || type == 8 ? u16(at + 8) : u32(at + 8);
+        // A repeated tag: the larger value (whichever libtiff keeps stays in the cap).
+        auto& dim = tag == 256 ? h.width : h.height;
+        dim = std::max(dim, value);
     }
     if (h.width == 0 && h.height == 0)
         return std::nullopt;
@@ -138,6 +147,8 @@ std::optional<ImageHeader> readImageHeader(Bytes b) {
     if (b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF)
         return jpeg(b);
     if (b.size() >= 26 && b[0] == 'B' && b[1] == 'M') {
+        if (le32(b, 14) == 12) // BITMAPCOREHEADER (OS/2): 16-bit width and height
+            return ImageHeader{"BMP", le16(b, 18), le16(b, 20), false};
         const auto w = static_cast<std::int32_t>(le32(b, 18));
         const auto h = static_cast<std::int32_t>(le32(b, 22));
         const auto mag = [](std::int32_t v) {
@@ -145,7 +156,7 @@ std::optional<ImageHeader> readImageHeader(Bytes b) {
         };
         return ImageHeader{"BMP", mag(w), mag(h), false};
     }
-    if (b.size() >= 3 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7')
+    if (b.size() >= 3 && b[0] == 'P' && b[1] >= '1' && b[1] <= '6')
         return pnm(b);
     if (b.size() >= 8 && ((b[0] == 'I' && b[1] == 'I' && b[2] == 42 && b[3] == 0) ||
                           (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && b[3] == 42)))
@@ -167,16 +178,22 @@ std::string decodeImage(Bytes bytes, int flags, cv::Mat& out) {
                " pixels (raise it with THIRDEYE_MAX_IMAGE_PIXELS)";
     };
     const auto header = readImageHeader(bytes);
-    if (header) {
-        if (header->width == 0 || header->height == 0)
-            return "its " + header->format + " header declares an empty image (" +
-                   std::to_string(header->width) + "x" + std::to_string(header->height) + ")";
-        // Both at most 2^32: the product cannot wrap.
-        if (header->width > cap || header->height > cap || header->width * header->height > cap)
-            return tooMany(header->width, header->height);
-        if (header->truncated)
-            return "the JPEG data is truncated (no end-of-image marker)";
-    }
+    // Only formats whose declared size is read here are decoded: OpenCV's
+    // other decoders (PAM, PFM, Radiance HDR, Sun raster, JPEG 2000, OpenEXR,
+    // DICOM) allocate whatever their header declares, up to 2^30 pixels,
+    // before reading any data: a 100-byte Radiance, PAM, PFM or Sun raster
+    // file declaring 30000x30000 pixels made OpenCV allocate 2.7 GB.
+    if (!header)
+        return "it is not an image OpenCV can decode (corrupt, truncated or an unsupported format)";
+    if (header->width == 0 || header->height == 0)
+        return "its " + header->format + " header declares an empty image (" +
+               std::to_string(header->width) + "x" + std::to_string(header->height) + ")";
+    std::uint64_t pixels = 0;
+    if (header->width > cap || header->height > cap ||
+        __builtin_mul_overflow(header->width, header->height, &pixels) || pixels > cap)
+        return tooMany(header->width, header->height);
+    if (header->truncated)
+        return "the JPEG data is truncated (no end-of-image marker)";
     if (bytes.size() > static_cast<std::size_t>(INT32_MAX))
         return "it is larger than 2 GiB";
     try {

@@ -1,4 +1,5 @@
 // glTF 2.0 loading for ModelData (kept apart: tiny_gltf.h is a large header).
+#include <algorithm>
 #include <cstring>
 #include <functional>
 #include <glm/geometric.hpp>
@@ -8,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
+#include <string_view>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/ImageFile.hpp>
 #include <thirdeye/core/InputFile.hpp>
@@ -97,6 +99,43 @@ bool noWrite(std::string* err, const std::string&, const std::vector<unsigned ch
     if (err)
         *err = "writing is not supported";
     return false;
+}
+
+// The deepest [ / { nesting of JSON text, strings skipped. tinygltf converts
+// `extras` and `extensions` to its Value recursively: 100000 nested arrays
+// there overflowed the stack, so the nesting is bounded before it parses.
+constexpr std::size_t kMaxJsonDepth = 128;
+std::size_t jsonDepth(std::string_view t) {
+    std::size_t depth = 0, deepest = 0;
+    bool inString = false;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const char c = t[i];
+        if (inString) {
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            deepest = std::max(deepest, ++depth);
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
+// The JSON chunk of a .glb (header: magic, version, length; then the first
+// chunk's length and type, its data at byte 20), or all of a .gltf.
+std::string_view jsonPart(std::string_view bytes, bool binary) {
+    if (!binary)
+        return bytes;
+    if (bytes.size() < 20)
+        return {};
+    const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+    const std::size_t length = b[12] | (b[13] << 8) | (b[14] << 16) | (std::size_t(b[15]) << 24);
+    return bytes.substr(20, std::min(length, bytes.size() - 20));
 }
 
 // a + b and a * b, or fail: every size from the file is checked for wrapping.
@@ -273,6 +312,10 @@ ModelData ModelData::loadGltf(const std::filesystem::path& file) {
     tinygltf::Model gm;
     std::string err, warn;
     const bool binary = file.extension() == ".glb" || file.extension() == ".GLB";
+    if (const std::size_t depth = jsonDepth(jsonPart(bytes, binary)); depth > kMaxJsonDepth)
+        throw Error("model '" + file.string() + "': its JSON nests " + std::to_string(depth) +
+                    " levels deep; ThirdEye reads glTF nested at most " +
+                    std::to_string(kMaxJsonDepth) + " levels (is it a glTF file?)");
     const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
     if (bytes.size() > 0xFFFFFFFFu)
         throw Error("model '" + file.string() + "': larger than 4 GiB");

@@ -151,6 +151,40 @@ TEST(Hostile, OversizedCalibrationFileIsRefused) {
                 HasSubstr("the limit is 4 MiB (raise it with THIRDEYE_MAX_CALIBRATION_BYTES)"));
 }
 
+// Found while fuzzing calibration files: OpenCV allocates a matrix as its
+// rows and cols declare before counting its data (7.2 GB for this file).
+TEST(Hostile, CalibrationMatricesDeclaringHugeSizesAreRefused) {
+    Sandbox s;
+    const auto yml =
+        s.put("rows.yml", "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n"
+                          "   rows: 30000\n   cols: 30000\n   dt: d\n   data: [ 1. ]\n");
+    const auto json =
+        s.put("sizes.json", R"({"camera_matrix": {"type_id": "opencv-nd-matrix", )"
+                            R"("sizes": [3000, 3000, 3000], "dt": "d", "data": [1]}})");
+    EXPECT_EQ(errorOf([&] { te::CameraModel::fromFile(yml); }),
+              "tracker.calibrationfile: '" + yml.string() +
+                  "': node 'camera_matrix' declares 30000x30000 values; a calibration matrix "
+                  "holds at most 64");
+    EXPECT_THAT(errorOf([&] { te::CameraModel::fromFile(json); }),
+                HasSubstr("node 'camera_matrix' declares 3000x3000x3000 values"));
+}
+
+// tinygltf converts `extras` recursively: 100000 nested arrays overflowed the stack.
+TEST(Hostile, DeeplyNestedGltfJsonIsRefusedBeforeTinygltfParsesIt) {
+    Sandbox s;
+    const std::string deep = repeat("[", 100000) + repeat("]", 100000);
+    const auto f =
+        s.put("deep.gltf", R"({"asset":{"version":"2.0"},"nodes":[{"extras":)" + deep + "}]}");
+    EXPECT_EQ(errorOf([&] { te::ModelData::loadGltf(f); }),
+              "model '" + f.string() +
+                  "': its JSON nests 100003 levels deep; ThirdEye reads glTF nested at most 128 "
+                  "levels (is it a glTF file?)");
+    // Brackets inside strings do not count; a .glb's binary chunk is not JSON.
+    const auto ok =
+        s.put("brackets.gltf", gltf("3", R"([{"mesh":0,"name":")" + repeat("[", 500) + R"(\""}])"));
+    EXPECT_EQ(te::ModelData::loadGltf(ok).triangleCount(), 1u);
+}
+
 TEST(Hostile, GltfAccessorCountsThatWrapAreCaught) {
     Sandbox s;
     for (const std::string count : {"4611686018427387904", "4611686018427387903",
@@ -214,6 +248,62 @@ TEST(Hostile, ImagesDeclaringTooManyPixelsAreRefusedBeforeDecoding) {
               "declares 30000x30000 pixels; the limit is 100000000 pixels (raise it with "
               "THIRDEYE_MAX_IMAGE_PIXELS)");
     EXPECT_TRUE(out.empty());
+}
+
+// Found while fuzzing image decoding: OpenCV's decoders for these formats
+// allocate what the header declares (up to 2^30 pixels) before reading any
+// data, so each 100-byte file cost 2.7 GB. Formats whose header ThirdEye does
+// not read are now refused before OpenCV sees them.
+TEST(Hostile, ImagesInFormatsWithoutAHeaderCheckAreRefused) {
+    const std::string pad(64, '\0');
+    const std::string sun =
+        std::string("\x59\xa6\x6a\x95\x00\x00\x75\x30\x00\x00\x75\x30\x00\x00\x00\x18"
+                    "\x00\x00\x00\x00\x00\x00\x00\x01\x00\x00\x00\x00\x00\x00\x00\x00",
+                    32) +
+        pad;
+    for (const std::string& bytes :
+         {std::string(
+              "P7\nWIDTH 30000\nHEIGHT 30000\nDEPTH 3\nMAXVAL 255\nTUPLTYPE RGB\nENDHDR\n") +
+              pad,
+          std::string("PF\n30000 30000\n-1.0\n") + pad,
+          std::string("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 30000 +X 30000\n") + pad, sun}) {
+        cv::Mat out;
+        EXPECT_EQ(
+            te::decodeImage({reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()},
+                            cv::IMREAD_COLOR, out),
+            "it is not an image OpenCV can decode (corrupt, truncated or an unsupported "
+            "format)")
+            << bytes.substr(0, 2);
+        EXPECT_TRUE(out.empty());
+    }
+}
+
+TEST(Hostile, ImageHeadersAreReadAsTheDecodersReadThem) {
+    cv::Mat out;
+    const auto decode = [&](const std::string& b) {
+        return te::decodeImage({reinterpret_cast<const unsigned char*>(b.data()), b.size()},
+                               cv::IMREAD_COLOR, out);
+    };
+    // A PNM width of 17 digits is 110000 for OpenCV; reading 12 digits made it 1 x 10000.
+    EXPECT_EQ(decode("P6\n00000000000110000 9000\n255\n" + std::string(64, '\0')),
+              "declares 110000x9000 pixels; the limit is 100000000 pixels (raise it with "
+              "THIRDEYE_MAX_IMAGE_PIXELS)");
+    // A TIFF width stored as a LONG8 at an offset is not guessed from the offset.
+    std::string tiff("II\x2a\x00\x08\x00\x00\x00", 8);
+    tiff += std::string("\x01\x00", 2);                                          // 1 entry
+    tiff += std::string("\x00\x01\x10\x00\x01\x00\x00\x00\x1a\x00\x00\x00", 12); // 256, LONG8
+    tiff += std::string(4 + 8 + 16, '\0');
+    EXPECT_EQ(decode(tiff),
+              "it is not an image OpenCV can decode (corrupt, truncated or an unsupported format)");
+    // An OS/2 bitmap (12-byte header, 16-bit sizes) of 2 x 2 pixels decodes.
+    std::string bmp("BM\x3a\x00\x00\x00\x00\x00\x00\x00\x1a\x00\x00\x00", 14);
+    bmp += std::string("\x0c\x00\x00\x00\x02\x00\x02\x00\x01\x00\x18\x00", 12);
+    bmp += std::string(16, '\x7f');
+    EXPECT_EQ(decode(bmp), "");
+    EXPECT_EQ(out.size(), cv::Size(2, 2));
+    bmp[18] = bmp[20] = '\x30'; // 30000 x 30000: refused from its header
+    bmp[19] = bmp[21] = '\x75';
+    EXPECT_THAT(decode(bmp), HasSubstr("declares 30000x30000 pixels"));
 }
 
 TEST(Hostile, TruncatedJpegIsAnError) {

@@ -4,9 +4,10 @@
 // stops before its end marker is an error (libjpeg would fill the rest with
 // grey and only warn), and OpenCV's own failures become one plain reason.
 //
-// Headers are read for PNG, JPEG, BMP, PNM, WebP and TIFF; other formats
-// OpenCV decodes are accepted and checked after decoding (OpenCV's own cap
-// applies while it decodes them).
+// Headers are read for PNG, JPEG, BMP, PNM (P1-P6), WebP and TIFF; other
+// formats are refused as unsupported before OpenCV sees them (its decoders
+// for PAM, PFM, HDR, Sun raster, JPEG 2000, OpenEXR allocate what the header
+// declares, up to 2^30 pixels, before reading the data).
 //
 //   cv::Mat img;
 //   if (std::string why = te::readImageFile("view.jpg", cv::IMREAD_COLOR, img); !why.empty())
