@@ -149,42 +149,9 @@ int nestingDepth(std::string_view t) {
     return deepest;
 }
 
-} // namespace
-
-CameraModel::CameraModel() : CameraModel(fromFieldOfView(60.0, {640, 480})) {}
-
-CameraModel::CameraModel(CameraIntrinsics intrinsics, std::string origin)
-    : m_intrinsics(std::move(intrinsics)), m_origin(std::move(origin)) {
-    if (m_intrinsics.distortion.empty())
-        m_intrinsics.distortion = cv::Mat::zeros(1, 5, CV_64F);
-}
-
-CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::string& key) {
-    const std::string where = key + ": '" + file.string() + "'";
-    std::error_code ec;
-    if (!std::filesystem::exists(file, ec))
-        throw Error(key + ": cannot open '" + file.string() +
-                    "': no such file; give the path of an OpenCV calibration file "
-                    "(camera_matrix, distortion_coefficients) or leave " +
-                    key + " empty to use a generic camera");
-    if (std::filesystem::is_directory(file, ec))
-        throw Error(where + ": is a directory, not a calibration file");
-
-    // Bounded before OpenCV sees it: size, then nesting depth.
-    const Limits caps = limits();
-    std::string text;
-    try {
-        text = readInputFile(file, caps.calibrationBytes, "THIRDEYE_MAX_CALIBRATION_BYTES");
-    } catch (const Error& e) {
-        throw Error(where + ": " + e.what());
-    }
-    if (text.empty())
-        throw Error(where + ": the file is empty");
-    if (const int depth = nestingDepth(text); depth > caps.calibrationDepth)
-        throw Error(where + ": nested " + std::to_string(depth) + " levels deep; a calibration " +
-                    "file nests at most " + std::to_string(caps.calibrationDepth) +
-                    " (is it a calibration file?)");
-
+// camera_matrix, distortion and image size from the text of a calibration
+// file; te::Error for what is missing or wrong, cv::Exception from OpenCV.
+CameraIntrinsics readIntrinsics(const std::string& text, const std::string& where) {
     cv::FileStorage fs;
     try {
         if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY))
@@ -239,6 +206,54 @@ CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::
         in.imageSize = {static_cast<int>(w), static_cast<int>(h)};
     } else if (!w.empty() || !h.empty()) {
         throw Error(where + ": has only one of 'image_width' and 'image_height'");
+    }
+    return in;
+}
+
+} // namespace
+
+CameraModel::CameraModel() : CameraModel(fromFieldOfView(60.0, {640, 480})) {}
+
+CameraModel::CameraModel(CameraIntrinsics intrinsics, std::string origin)
+    : m_intrinsics(std::move(intrinsics)), m_origin(std::move(origin)) {
+    if (m_intrinsics.distortion.empty())
+        m_intrinsics.distortion = cv::Mat::zeros(1, 5, CV_64F);
+}
+
+CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::string& key) {
+    const std::string where = key + ": '" + file.string() + "'";
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec))
+        throw Error(key + ": cannot open '" + file.string() +
+                    "': no such file; give the path of an OpenCV calibration file "
+                    "(camera_matrix, distortion_coefficients) or leave " +
+                    key + " empty to use a generic camera");
+    if (std::filesystem::is_directory(file, ec))
+        throw Error(where + ": is a directory, not a calibration file");
+
+    // Bounded before OpenCV sees it: size, then nesting depth.
+    const Limits caps = limits();
+    std::string text;
+    try {
+        text = readInputFile(file, caps.calibrationBytes, "THIRDEYE_MAX_CALIBRATION_BYTES");
+    } catch (const Error& e) {
+        throw Error(where + ": " + e.what());
+    }
+    if (text.empty())
+        throw Error(where + ": the file is empty");
+    if (const int depth = nestingDepth(text); depth > caps.calibrationDepth)
+        throw Error(where + ": nested " + std::to_string(depth) + " levels deep; a calibration " +
+                    "file nests at most " + std::to_string(caps.calibrationDepth) +
+                    " (is it a calibration file?)");
+
+    // OpenCV throws from more than open(): a node lookup on a document
+    // whose root is not a map ("%YAML:1.0\n--%", found by fuzz_camera) threw
+    // cv::Exception out of fromFile.
+    CameraIntrinsics in;
+    try {
+        in = readIntrinsics(text, where);
+    } catch (const cv::Exception& e) {
+        throw Error(where + ": malformed calibration file (OpenCV: " + e.msg + ")");
     }
     return CameraModel(std::move(in), file.string());
 }

@@ -169,6 +169,16 @@ TEST(Hostile, CalibrationMatricesDeclaringHugeSizesAreRefused) {
                 HasSubstr("node 'camera_matrix' declares 3000x3000x3000 values"));
 }
 
+// Found by fuzz_camera: OpenCV opens this, then throws cv::Exception from a
+// node lookup (the root is not a map), which escaped CameraModel::fromFile.
+TEST(Hostile, CalibrationFilesOpenCvChokesOnAreErrors) {
+    Sandbox s;
+    const auto f = s.put("root.yml", "%YAML:1.0\n--%");
+    EXPECT_THAT(errorOf([&] { te::CameraModel::fromFile(f); }),
+                HasSubstr("tracker.calibrationfile: '" + f.string() +
+                          "': malformed calibration file (OpenCV: "));
+}
+
 // tinygltf converts `extras` recursively: 100000 nested arrays overflowed the stack.
 TEST(Hostile, DeeplyNestedGltfJsonIsRefusedBeforeTinygltfParsesIt) {
     Sandbox s;
