@@ -241,6 +241,11 @@ CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::
     }
     if (text.empty())
         throw Error(where + ": the file is empty");
+    // OpenCV's parsers stop at a NUL as at the end and then read through a
+    // null pointer (found by fuzz_camera, an XML file); no text file holds one.
+    if (const auto nul = text.find('\0'); nul != std::string::npos)
+        throw Error(where + ": holds a NUL byte (at byte " + std::to_string(nul) +
+                    "); a calibration file is text (YAML, JSON or XML)");
     if (const int depth = nestingDepth(text); depth > caps.calibrationDepth)
         throw Error(where + ": nested " + std::to_string(depth) + " levels deep; a calibration " +
                     "file nests at most " + std::to_string(caps.calibrationDepth) +

@@ -141,6 +141,13 @@ std::optional<ImageHeader> webp(Bytes b) {
 } // namespace
 
 std::optional<ImageHeader> readImageHeader(Bytes b) {
+    // OpenCV picks a decoder by its own signature checks, in its own order;
+    // all look at the first bytes but DICOM's, which claims any file with
+    // "DICM" at byte 128 that an earlier decoder declined (a PNM or WebP
+    // whose decoder rejects it): found by fuzz_image, a WebP/DICOM polyglot
+    // made GDCM allocate 4 GB. So such a file is not an image read here.
+    if (b.size() >= 132 && std::equal(b.begin() + 128, b.begin() + 132, "DICM"))
+        return std::nullopt;
     static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
     if (b.size() >= 24 && std::equal(png, png + 8, b.begin()))
         return ImageHeader{"PNG", be32(b, 16), be32(b, 20), false};

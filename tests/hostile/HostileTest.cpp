@@ -179,6 +179,18 @@ TEST(Hostile, CalibrationFilesOpenCvChokesOnAreErrors) {
                           "': malformed calibration file (OpenCV: "));
 }
 
+// Found by fuzz_camera: OpenCV's XML parser read a null pointer after a NUL byte.
+TEST(Hostile, CalibrationFilesWithNulBytesAreRefused) {
+    Sandbox s;
+    const char xml[] = "<?xml version=\"1.0\"?>\n<opencv_storage>\n<K type_id=\0\xb6pencv-matrx\"i>"
+                       "<rows>3</rows></K>\n</opencv_storage>\n";
+    const auto f = s.put("nul.xml", std::string(xml, sizeof xml - 1));
+    EXPECT_EQ(errorOf([&] { te::CameraModel::fromFile(f); }),
+              "tracker.calibrationfile: '" + f.string() +
+                  "': holds a NUL byte (at byte 50); a calibration file is text (YAML, JSON or "
+                  "XML)");
+}
+
 // tinygltf converts `extras` recursively: 100000 nested arrays overflowed the stack.
 TEST(Hostile, DeeplyNestedGltfJsonIsRefusedBeforeTinygltfParsesIt) {
     Sandbox s;
@@ -286,6 +298,24 @@ TEST(Hostile, ImagesInFormatsWithoutAHeaderCheckAreRefused) {
             << bytes.substr(0, 2);
         EXPECT_TRUE(out.empty());
     }
+}
+
+// Found by fuzz_image: a file starting like a WebP that libwebp declines, with
+// "DICM" at byte 128, went to OpenCV's DICOM decoder, which allocated 4 GB.
+TEST(Hostile, ADicomSignatureIsRefusedWhateverTheFileStartsWith) {
+    // A PNM header to ThirdEye; OpenCV's PNM decoder wants a space after "P6",
+    // declines, and DICOM's (next in OpenCV's order) would take it.
+    std::string polyglot = "P6#\n4 3\n255\n";
+    polyglot.resize(128, '\0');
+    polyglot += "DICM" + std::string(64, '\xff');
+    const std::span<const unsigned char> bytes(
+        reinterpret_cast<const unsigned char*>(polyglot.data()), polyglot.size());
+    EXPECT_FALSE(te::readImageHeader(bytes).has_value());
+    cv::Mat out;
+    EXPECT_EQ(te::decodeImage(bytes, cv::IMREAD_COLOR, out),
+              "it is not an image OpenCV can decode (corrupt, truncated or an unsupported format)");
+    polyglot[129] = 'X'; // without the signature it is the PNM it says it is
+    EXPECT_EQ(te::readImageHeader(bytes)->format, "PNM");
 }
 
 TEST(Hostile, ImageHeadersAreReadAsTheDecodersReadThem) {
