@@ -34,23 +34,28 @@ cv::FileNode findNode(const cv::FileStorage& fs, std::initializer_list<const cha
 
 // OpenCV allocates a !!opencv-matrix as its rows x cols (or `sizes`) declare
 // before it counts the data: a 7-line file declaring 30000x30000 cost 7.2 GB.
-// A calibration matrix is small, so the declared size is bounded first.
+// A calibration matrix is small, so the declared size is bounded first, each
+// dimension read as OpenCV reads it ((int) of the node: a string or null is
+// INT_MAX, "cols: $5" cost 16 GB; found by fuzz_camera).
 void checkDeclaredSize(const cv::FileNode& node, const std::string& what) {
     constexpr double kMaxValues = 64;
     std::vector<cv::FileNode> dims;
-    if (const cv::FileNode sizes = node["sizes"]; sizes.isSeq()) {
+    if (const cv::FileNode sizes = node["sizes"]; !sizes.empty() && sizes.isSeq()) {
         for (const auto& d : sizes)
             dims.push_back(d);
+    } else if (!sizes.empty() && sizes.ptr()) {
+        dims = {sizes};
     } else {
         dims = {node["rows"], node["cols"]};
     }
+    if (dims.size() > 2)
+        throw Error(what + " declares " + std::to_string(dims.size()) +
+                    " dimensions; a calibration matrix has at most 2");
     double values = 1;
     std::string shown;
     for (const auto& d : dims) {
-        // Not a positive number: OpenCV makes nothing of it (or refuses it).
-        const double v = d.isInt() || d.isReal() ? static_cast<double>(d) : 0;
-        shown += (shown.empty() ? "" : "x") +
-                 (d.isInt() ? std::to_string(static_cast<int>(d)) : std::to_string(v));
+        const int v = static_cast<int>(d); // 0 when missing; negative: OpenCV refuses it
+        shown += (shown.empty() ? "" : "x") + std::to_string(v);
         if (v >= 1)
             values *= v;
     }

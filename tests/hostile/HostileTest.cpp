@@ -158,15 +158,25 @@ TEST(Hostile, CalibrationMatricesDeclaringHugeSizesAreRefused) {
     const auto yml =
         s.put("rows.yml", "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n"
                           "   rows: 30000\n   cols: 30000\n   dt: d\n   data: [ 1. ]\n");
-    const auto json =
-        s.put("sizes.json", R"({"camera_matrix": {"type_id": "opencv-nd-matrix", )"
-                            R"("sizes": [3000, 3000, 3000], "dt": "d", "data": [1]}})");
+    const auto json = s.put("sizes.json", R"({"camera_matrix": {"type_id": "opencv-nd-matrix", )"
+                                          R"("sizes": [3000, 3000], "dt": "d", "data": [1]}})");
+    // (int) of a string is INT_MAX to OpenCV (found by fuzz_camera).
+    const auto text = s.put("text.yml", "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n"
+                                        "   rows: 1\n   cols: \"5\"\n   dt: d\n   data: [ 1. ]\n");
+    const auto dims = s.put("dims.json", R"({"camera_matrix": {"type_id": "opencv-nd-matrix", )"
+                                         R"("sizes": [)" +
+                                             repeat("1, ", 40) + R"(1], "dt": "d", "data": [1]}})");
     EXPECT_EQ(errorOf([&] { te::CameraModel::fromFile(yml); }),
               "tracker.calibrationfile: '" + yml.string() +
                   "': node 'camera_matrix' declares 30000x30000 values; a calibration matrix "
                   "holds at most 64");
     EXPECT_THAT(errorOf([&] { te::CameraModel::fromFile(json); }),
-                HasSubstr("node 'camera_matrix' declares 3000x3000x3000 values"));
+                HasSubstr("node 'camera_matrix' declares 3000x3000 values"));
+    EXPECT_THAT(errorOf([&] { te::CameraModel::fromFile(text); }),
+                HasSubstr("node 'camera_matrix' declares 1x2147483647 values"));
+    EXPECT_THAT(errorOf([&] { te::CameraModel::fromFile(dims); }),
+                HasSubstr("node 'camera_matrix' declares 41 dimensions; a calibration matrix has "
+                          "at most 2"));
 }
 
 // Found by fuzz_camera: OpenCV opens this, then throws cv::Exception from a
