@@ -215,6 +215,29 @@ CameraIntrinsics readIntrinsics(const std::string& text, const std::string& wher
     return in;
 }
 
+// The first line (1-based) of a YAML text that starts with "---" and holds
+// more than a comment after it, or 0. JSON and XML texts are not YAML.
+int yamlContentAfterDocumentStart(std::string_view t) {
+    const std::size_t first = t.find_first_not_of(" \t\r\n");
+    if (first == std::string_view::npos || t[first] == '{' || t[first] == '<')
+        return 0;
+    int lineNo = 0;
+    for (std::size_t pos = 0; pos < t.size();) {
+        std::size_t end = t.find('\n', pos);
+        if (end == std::string_view::npos)
+            end = t.size();
+        const std::string_view line = t.substr(pos, end - pos);
+        pos = end + 1;
+        ++lineNo;
+        if (line.substr(0, 3) != "---")
+            continue;
+        const std::size_t rest = line.find_first_not_of(" \t\r", 3);
+        if (rest != std::string_view::npos && line[rest] != '#')
+            return lineNo;
+    }
+    return 0;
+}
+
 } // namespace
 
 CameraModel::CameraModel() : CameraModel(fromFieldOfView(60.0, {640, 480})) {}
@@ -255,6 +278,13 @@ CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::
         throw Error(where + ": nested " + std::to_string(depth) + " levels deep; a calibration " +
                     "file nests at most " + std::to_string(caps.calibrationDepth) +
                     " (is it a calibration file?)");
+
+    // OpenCV's YAML parser loops forever on some documents whose first
+    // mapping starts on the "---" line ("---x:0\n-, -\ni", found by
+    // fuzz_camera); OpenCV itself writes "---" alone on its line.
+    if (const int line = yamlContentAfterDocumentStart(text))
+        throw Error(where + ":" + std::to_string(line) +
+                    ": content after '---' on the same line; put it on the next line");
 
     // OpenCV throws from more than open(): a node lookup on a document
     // whose root is not a map ("%YAML:1.0\n--%", found by fuzz_camera) threw

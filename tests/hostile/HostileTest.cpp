@@ -201,6 +201,20 @@ TEST(Hostile, CalibrationFilesWithNulBytesAreRefused) {
                   "XML)");
 }
 
+// Found by fuzz_camera: OpenCV's YAML parser never returned on this file.
+TEST(Hostile, CalibrationYamlThatHangsOpenCvIsRefused) {
+    Sandbox s;
+    const auto f = s.put("hang.yml", "%YAML:1.0\n---x:0\n-, -\ni");
+    EXPECT_EQ(errorOf([&] { te::CameraModel::fromFile(f); }),
+              "tracker.calibrationfile: '" + f.string() +
+                  "':2: content after '---' on the same line; put it on the next line");
+    // "---" alone, or with a comment, is what OpenCV writes and reads.
+    const auto ok = s.put("ok.yml", "%YAML:1.0\n--- # calibration\ncamera_matrix: !!opencv-matrix\n"
+                                    "   rows: 3\n   cols: 3\n   dt: d\n"
+                                    "   data: [ 500., 0., 320., 0., 500., 240., 0., 0., 1. ]\n");
+    EXPECT_DOUBLE_EQ(te::CameraModel::fromFile(ok).intrinsics().fx(), 500.0);
+}
+
 // tinygltf converts `extras` recursively: 100000 nested arrays overflowed the stack.
 TEST(Hostile, DeeplyNestedGltfJsonIsRefusedBeforeTinygltfParsesIt) {
     Sandbox s;
