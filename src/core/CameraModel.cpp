@@ -289,11 +289,18 @@ CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::
     // OpenCV throws from more than open(): a node lookup on a document
     // whose root is not a map ("%YAML:1.0\n--%", found by fuzz_camera) threw
     // cv::Exception out of fromFile.
+    // Nor only cv::Exception: "   :oc sl5" in a matrix made its parser throw
+    // std::length_error (found by fuzz_camera).
     CameraIntrinsics in;
     try {
         in = readIntrinsics(text, where);
+    } catch (const Error&) {
+        throw;
     } catch (const cv::Exception& e) {
         throw Error(where + ": malformed calibration file (OpenCV: " + e.msg + ")");
+    } catch (const std::exception& e) {
+        throw Error(where + ": malformed calibration file (OpenCV's parser failed: " +
+                    std::string(e.what()) + ")");
     }
     return CameraModel(std::move(in), file.string());
 }

@@ -187,6 +187,11 @@ TEST(Hostile, CalibrationFilesOpenCvChokesOnAreErrors) {
     EXPECT_THAT(errorOf([&] { te::CameraModel::fromFile(f); }),
                 HasSubstr("tracker.calibrationfile: '" + f.string() +
                           "': malformed calibration file (OpenCV: "));
+    // std::length_error from OpenCV's YAML parser (also found by fuzz_camera).
+    const auto g = s.put("key.yml", "%YAML:1.0\n---\na: !!opencv-matrix\n   rows: 1\n   :oc sl5\n");
+    EXPECT_THAT(errorOf([&] { te::CameraModel::fromFile(g); }),
+                HasSubstr("tracker.calibrationfile: '" + g.string() +
+                          "': malformed calibration file (OpenCV's parser failed: "));
 }
 
 // Found by fuzz_camera: OpenCV's XML parser read a null pointer after a NUL byte.
