@@ -10,6 +10,7 @@
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/InputFile.hpp>
 #include <thirdeye/core/Log.hpp>
+#include <vector>
 
 namespace te {
 namespace {
@@ -31,10 +32,43 @@ cv::FileNode findNode(const cv::FileStorage& fs, std::initializer_list<const cha
     return {};
 }
 
+// OpenCV allocates a !!opencv-matrix as its rows x cols (or `sizes`) declare
+// before it counts the data: a 7-line file declaring 30000x30000 cost 7.2 GB.
+// A calibration matrix is small, so the declared size is bounded first, each
+// dimension read as OpenCV reads it ((int) of the node: a string or null is
+// INT_MAX, "cols: $5" cost 16 GB; found by fuzz_camera).
+void checkDeclaredSize(const cv::FileNode& node, const std::string& what) {
+    constexpr double kMaxValues = 64;
+    std::vector<cv::FileNode> dims;
+    if (const cv::FileNode sizes = node["sizes"]; !sizes.empty() && sizes.isSeq()) {
+        for (const auto& d : sizes)
+            dims.push_back(d);
+    } else if (!sizes.empty() && sizes.ptr()) {
+        dims = {sizes};
+    } else {
+        dims = {node["rows"], node["cols"]};
+    }
+    if (dims.size() > 2)
+        throw Error(what + " declares " + std::to_string(dims.size()) +
+                    " dimensions; a calibration matrix has at most 2");
+    double values = 1;
+    std::string shown;
+    for (const auto& d : dims) {
+        const int v = static_cast<int>(d); // 0 when missing; negative: OpenCV refuses it
+        shown += (shown.empty() ? "" : "x") + std::to_string(v);
+        if (v >= 1)
+            values *= v;
+    }
+    if (values > kMaxValues)
+        throw Error(what + " declares " + shown + " values; a calibration matrix holds at most " +
+                    std::to_string(static_cast<int>(kMaxValues)));
+}
+
 cv::Mat readMatrix(const cv::FileNode& node, const std::string& what) {
     cv::Mat m;
     try {
         if (node.isMap()) {
+            checkDeclaredSize(node, what);
             node >> m;
         } else if (node.isSeq()) { // a plain list of numbers
             std::vector<double> v;
@@ -120,42 +154,9 @@ int nestingDepth(std::string_view t) {
     return deepest;
 }
 
-} // namespace
-
-CameraModel::CameraModel() : CameraModel(fromFieldOfView(60.0, {640, 480})) {}
-
-CameraModel::CameraModel(CameraIntrinsics intrinsics, std::string origin)
-    : m_intrinsics(std::move(intrinsics)), m_origin(std::move(origin)) {
-    if (m_intrinsics.distortion.empty())
-        m_intrinsics.distortion = cv::Mat::zeros(1, 5, CV_64F);
-}
-
-CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::string& key) {
-    const std::string where = key + ": '" + file.string() + "'";
-    std::error_code ec;
-    if (!std::filesystem::exists(file, ec))
-        throw Error(key + ": cannot open '" + file.string() +
-                    "': no such file; give the path of an OpenCV calibration file "
-                    "(camera_matrix, distortion_coefficients) or leave " +
-                    key + " empty to use a generic camera");
-    if (std::filesystem::is_directory(file, ec))
-        throw Error(where + ": is a directory, not a calibration file");
-
-    // Bounded before OpenCV sees it: size, then nesting depth.
-    const Limits caps = limits();
-    std::string text;
-    try {
-        text = readInputFile(file, caps.calibrationBytes, "THIRDEYE_MAX_CALIBRATION_BYTES");
-    } catch (const Error& e) {
-        throw Error(where + ": " + e.what());
-    }
-    if (text.empty())
-        throw Error(where + ": the file is empty");
-    if (const int depth = nestingDepth(text); depth > caps.calibrationDepth)
-        throw Error(where + ": nested " + std::to_string(depth) + " levels deep; a calibration " +
-                    "file nests at most " + std::to_string(caps.calibrationDepth) +
-                    " (is it a calibration file?)");
-
+// camera_matrix, distortion and image size from the text of a calibration
+// file; te::Error for what is missing or wrong, cv::Exception from OpenCV.
+CameraIntrinsics readIntrinsics(const std::string& text, const std::string& where) {
     cv::FileStorage fs;
     try {
         if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY))
@@ -210,6 +211,96 @@ CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::
         in.imageSize = {static_cast<int>(w), static_cast<int>(h)};
     } else if (!w.empty() || !h.empty()) {
         throw Error(where + ": has only one of 'image_width' and 'image_height'");
+    }
+    return in;
+}
+
+// The first line (1-based) of a YAML text that starts with "---" and holds
+// more than a comment after it, or 0. JSON and XML texts are not YAML.
+int yamlContentAfterDocumentStart(std::string_view t) {
+    const std::size_t first = t.find_first_not_of(" \t\r\n");
+    if (first == std::string_view::npos || t[first] == '{' || t[first] == '<')
+        return 0;
+    int lineNo = 0;
+    for (std::size_t pos = 0; pos < t.size();) {
+        std::size_t end = t.find('\n', pos);
+        if (end == std::string_view::npos)
+            end = t.size();
+        const std::string_view line = t.substr(pos, end - pos);
+        pos = end + 1;
+        ++lineNo;
+        if (line.substr(0, 3) != "---")
+            continue;
+        const std::size_t rest = line.find_first_not_of(" \t\r", 3);
+        if (rest != std::string_view::npos && line[rest] != '#')
+            return lineNo;
+    }
+    return 0;
+}
+
+} // namespace
+
+CameraModel::CameraModel() : CameraModel(fromFieldOfView(60.0, {640, 480})) {}
+
+CameraModel::CameraModel(CameraIntrinsics intrinsics, std::string origin)
+    : m_intrinsics(std::move(intrinsics)), m_origin(std::move(origin)) {
+    if (m_intrinsics.distortion.empty())
+        m_intrinsics.distortion = cv::Mat::zeros(1, 5, CV_64F);
+}
+
+CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::string& key) {
+    const std::string where = key + ": '" + file.string() + "'";
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec))
+        throw Error(key + ": cannot open '" + file.string() +
+                    "': no such file; give the path of an OpenCV calibration file "
+                    "(camera_matrix, distortion_coefficients) or leave " +
+                    key + " empty to use a generic camera");
+    if (std::filesystem::is_directory(file, ec))
+        throw Error(where + ": is a directory, not a calibration file");
+
+    // Bounded before OpenCV sees it: size, then nesting depth.
+    const Limits caps = limits();
+    std::string text;
+    try {
+        text = readInputFile(file, caps.calibrationBytes, "THIRDEYE_MAX_CALIBRATION_BYTES");
+    } catch (const Error& e) {
+        throw Error(where + ": " + e.what());
+    }
+    if (text.empty())
+        throw Error(where + ": the file is empty");
+    // OpenCV's parsers stop at a NUL as at the end and then read through a
+    // null pointer (found by fuzz_camera, an XML file); no text file holds one.
+    if (const auto nul = text.find('\0'); nul != std::string::npos)
+        throw Error(where + ": holds a NUL byte (at byte " + std::to_string(nul) +
+                    "); a calibration file is text (YAML, JSON or XML)");
+    if (const int depth = nestingDepth(text); depth > caps.calibrationDepth)
+        throw Error(where + ": nested " + std::to_string(depth) + " levels deep; a calibration " +
+                    "file nests at most " + std::to_string(caps.calibrationDepth) +
+                    " (is it a calibration file?)");
+
+    // OpenCV's YAML parser loops forever on some documents whose first
+    // mapping starts on the "---" line ("---x:0\n-, -\ni", found by
+    // fuzz_camera); OpenCV itself writes "---" alone on its line.
+    if (const int line = yamlContentAfterDocumentStart(text))
+        throw Error(where + ":" + std::to_string(line) +
+                    ": content after '---' on the same line; put it on the next line");
+
+    // OpenCV throws from more than open(): a node lookup on a document
+    // whose root is not a map ("%YAML:1.0\n--%", found by fuzz_camera) threw
+    // cv::Exception out of fromFile.
+    // Nor only cv::Exception: "   :oc sl5" in a matrix made its parser throw
+    // std::length_error (found by fuzz_camera).
+    CameraIntrinsics in;
+    try {
+        in = readIntrinsics(text, where);
+    } catch (const Error&) {
+        throw;
+    } catch (const cv::Exception& e) {
+        throw Error(where + ": malformed calibration file (OpenCV: " + e.msg + ")");
+    } catch (const std::exception& e) {
+        throw Error(where + ": malformed calibration file (OpenCV's parser failed: " +
+                    std::string(e.what()) + ")");
     }
     return CameraModel(std::move(in), file.string());
 }
