@@ -70,7 +70,9 @@ if grep -E '^(glfw3_DIR|__pkg_config_checked_(imgui|cairo|epoxy|egl)|tinyobjload
      "$work/tracking/CMakeCache.txt"; then
   fail "COMPONENTS tracking looked for a dependency it does not need"
 fi
-if ldd "$work/tracking/tracking-consumer" | grep -E 'glfw|imgui|cairo|epoxy'; then
+# The libraries it names itself (readelf), not what OpenCV's own libraries
+# pull in (ldd lists those too: videoio -> GStreamer -> cairo).
+if readelf -d "$work/tracking/tracking-consumer" | grep NEEDED | grep -E 'glfw|imgui|cairo|epoxy'; then
   fail "the tracking consumer links a library it does not need"
 fi
 
