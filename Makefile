@@ -3,7 +3,9 @@
 PRESET ?= release
 JOBS   ?= $(shell nproc)
 BUILD  := build/$(PRESET)
-WERROR ?= OFF
+# WERROR=ON|OFF sets THIRDEYE_WERROR; unset, the build folder keeps what it has
+# (so `make docs` after `make test WERROR=ON` does not rebuild everything).
+WERROR ?=
 PREFIX ?= $(CURDIR)/install
 THIRDEYE := $(BUILD)/apps/thirdeye/thirdeye
 
@@ -15,7 +17,7 @@ deps:
 	@scripts/install-deps
 
 configure: deps
-	@cmake --preset $(PRESET) -DTHIRDEYE_WERROR=$(WERROR) >/dev/null
+	@cmake --preset $(PRESET) $(if $(WERROR),-DTHIRDEYE_WERROR=$(WERROR)) >/dev/null
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
