@@ -18,8 +18,10 @@ def big_frame():
 
 
 def test_another_thread_runs_while_track_runs():
-    src, image = big_frame()
-    # A full-resolution, thorough search: long enough to see the other thread run.
+    # 3840x2160 and a full-resolution, thorough search: long enough (about 80 ms
+    # on an idle core; 1080p took 19 ms) to see the other thread run.
+    src = thirdeye.SyntheticSource(frames=1, width=3840, height=2160)
+    image = next(iter(src)).image
     tracker = thirdeye.Tracker(camera=src.camera, aruco_fast=False)
     tracker.track(image)  # warm up
     stamps = []
