@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Helpers every test may use (shared-data lookup, image comparison, ...).
-add_library(te_test_support STATIC support/SharedData.cpp)
+add_library(te_test_support STATIC support/SharedData.cpp support/RunCommand.cpp)
 target_include_directories(te_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(te_test_support PUBLIC GTest::gtest)
 target_compile_definitions(te_test_support PRIVATE

@@ -1,6 +1,8 @@
 // Hostile input, one test per class of issue 14: each asserts the error (exit
 // code or exception) and its text, that the canary file outside the test's
 // folder never appears in any output, and that no output is lost.
+#include "RunCommand.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -82,23 +84,9 @@ std::string read(const fs::path& p) {
 }
 
 #ifdef THIRDEYE_CLI
-struct Result {
-    int code = -1;
-    std::string out;
-};
+using Result = te::test::CommandResult;
 Result cli(const std::string& args, const std::string& env = "") {
-    const std::string cmd = env + " '" + std::string(THIRDEYE_CLI) + "' " + args + " 2>&1";
-    Result r;
-    std::FILE* p = ::popen(cmd.c_str(), "r");
-    if (!p)
-        return r;
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0)
-        r.out.append(buf.data(), n);
-    const int status = ::pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return te::test::runCommand(env + " '" + std::string(THIRDEYE_CLI) + "' " + args + " 2>&1");
 }
 #endif
 

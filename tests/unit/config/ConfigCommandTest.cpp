@@ -1,4 +1,6 @@
 // `thirdeye config`: --defaults, --markdown and check, through the real binary.
+#include "RunCommand.hpp"
+
 #include <Demos.hpp>
 #include <array>
 #include <cstdio>
@@ -9,24 +11,10 @@
 
 namespace {
 
-struct Result {
-    int code = -1;
-    std::string out; // stdout and stderr together
-};
+using Result = te::test::CommandResult;
 
 Result run(const std::string& args) {
-    const std::string cmd = std::string("'") + THIRDEYE_CLI + "' " + args + " 2>&1";
-    Result r;
-    std::FILE* p = ::popen(cmd.c_str(), "r");
-    if (!p)
-        return r;
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0)
-        r.out.append(buf.data(), n);
-    const int status = ::pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return te::test::runCommand(std::string("'") + THIRDEYE_CLI + "' " + args + " 2>&1");
 }
 
 std::string writeFile(const std::string& name, const std::string& text) {

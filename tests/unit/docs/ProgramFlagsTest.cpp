@@ -1,6 +1,8 @@
 // What a user runs on the shipped configurations: `thirdeye config check`
 // with the schema of the demo a file names (or --demo), and the --defaults
 // and --check every te::runApp program gets (docs/writing-a-demo.md's hello).
+#include "RunCommand.hpp"
+
 #include <Demos.hpp>
 #include <array>
 #include <cstdio>
@@ -10,24 +12,11 @@
 
 namespace {
 
-struct Result {
-    int code = -1;
-    std::string out; // stdout and stderr together
-};
+using Result = te::test::CommandResult;
 
 Result run(const std::string& program, const std::string& args) {
-    const std::string cmd = "cd '" THIRDEYE_SOURCE_DIR "' && '" + program + "' " + args + " 2>&1";
-    Result r;
-    std::FILE* p = ::popen(cmd.c_str(), "r");
-    if (!p)
-        return r;
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0)
-        r.out.append(buf.data(), n);
-    const int status = ::pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return te::test::runCommand("cd '" THIRDEYE_SOURCE_DIR "' && '" + program + "' " + args +
+                                " 2>&1");
 }
 
 } // namespace
