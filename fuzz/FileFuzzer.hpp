@@ -5,7 +5,8 @@
 // The loaders' caps (te::limits()) are lowered so that whatever a loader
 // accepts fits well inside run-fuzzers' -rss_limit_mb=2048 under ASan: an
 // input that still runs out of memory (or time) found a missing bound, not a
-// large but legal model. A cap set in the environment wins.
+// large but legal model (te::setLimits, as a program does with its
+// configuration's limits.* keys).
 #pragma once
 
 #include <cstdint>
@@ -14,14 +15,17 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thirdeye/core/InputFile.hpp>
 #include <unistd.h>
 
 namespace te::fuzz {
 
 inline void lowerCaps() {
-    ::setenv("THIRDEYE_MAX_MODEL_VERTICES", "1000000", 0); // ~100 MiB of mesh at most
-    ::setenv("THIRDEYE_MAX_MODEL_INSTANCES", "10000", 0);
-    ::setenv("THIRDEYE_MAX_IMAGE_PIXELS", "4000000", 0); // 16 MiB as RGBA
+    Limits caps = limits();
+    caps.modelVertices = 1'000'000; // ~100 MiB of mesh at most
+    caps.modelInstances = 10'000;
+    caps.imagePixels = 4'000'000; // 16 MiB as RGBA
+    setLimits(caps);
 }
 
 inline std::filesystem::path folder() {

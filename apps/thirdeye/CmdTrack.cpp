@@ -251,6 +251,7 @@ int runTrack(const TrackArgs& a) {
         setLogLevel(LogLevel::Warning); // notes go, warnings and errors stay
 
     const InputOptions inOpt = inputOptions(pl);
+    setLimits(inOpt.limits); // the caps (limits.*) the image and calibration readers apply
     const TrackerOptions trOpt = trackerOptions(pl);
     std::unique_ptr<FrameSource> source = makeFrameSource(inOpt);
     const SourceInfo info = source->info();

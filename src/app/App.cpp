@@ -111,6 +111,7 @@ void App::configure() {
     d->config = loadConfiguration(d->schema, d->args.configFiles, d->args.allOverrides());
     d->options = appOptions(d->config);
     d->render = te::renderOptions(d->config);
+    setLimits(inputOptions(d->config).limits); // the caps every loader applies from here on
 }
 
 int App::run() {

@@ -2,42 +2,29 @@
 // error printing, and --defaults / --check (the program's own schema, so a
 // program's keys can be listed and its files checked without running it).
 #include <CLI/CLI.hpp>
-#include <atomic>
-#include <csignal>
 #include <iostream>
 #include <thirdeye/app/App.hpp>
 #include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/Interrupt.hpp>
 
 namespace te {
 
-namespace {
-
-// A signal handler can only touch lock-free atomics: this flag is the one
-// process-wide state, set by SIGINT/SIGTERM and polled by App::step().
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void onInterrupt(int) {
-    g_interrupted.store(true);
-}
-
-} // namespace
-
 int runApp(App& app, const AppArguments& args, const std::string& program) {
-    g_interrupted = false;
-    auto previousInt = std::signal(SIGINT, onInterrupt);
-    auto previousTerm = std::signal(SIGTERM, onInterrupt);
-    int rc = 1;
+    // SIGINT/SIGTERM set te::interruptFlag(): App::step() stops at the next
+    // frame (what was rendered is written, exit 0); a loader polling it
+    // (models) throws te::Interrupted, which ends the run before any output
+    // with 128 + the signal (130, 143).
+    InterruptScope signals;
     try {
         app.setArguments(args);
-        app.setStopFlag(&g_interrupted);
-        rc = app.run();
+        app.setStopFlag(&interruptFlag());
+        return app.run();
     } catch (const Error& e) {
         std::cerr << program << ": error: " << e.what() << '\n';
-        rc = 1;
+        // A loader's Interrupted may have been re-thrown as a plain Error
+        // with the key in front; the flag tells.
+        return interruptRequested() ? 128 + interruptSignal() : 1;
     }
-    std::signal(SIGINT, previousInt);
-    std::signal(SIGTERM, previousTerm);
-    return rc;
 }
 
 int runApp(App& app, int argc, char** argv) {

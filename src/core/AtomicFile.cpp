@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <system_error>
@@ -201,11 +202,21 @@ void PendingFile::sync() {
     const int e = errno;
     struct statvfs vfs {};
     const bool full = ::fstatvfs(fd, &vfs) == 0 && vfs.f_bavail == 0;
+    // The other way the kernel refuses a write: the file reached the
+    // process's size limit (RLIMIT_FSIZE, `ulimit -f`), and write() failed
+    // with EFBIG (SIGXFSZ ignored), which such a writer did not report.
+    struct stat st {};
+    rlimit fsize{};
+    const bool tooLarge = ::fstat(fd, &st) == 0 && ::getrlimit(RLIMIT_FSIZE, &fsize) == 0 &&
+                          fsize.rlim_cur != RLIM_INFINITY &&
+                          static_cast<rlim_t>(st.st_size) >= fsize.rlim_cur;
     ::close(fd);
     if (rc != 0)
         fail(m_context, m_file, errnoText(e));
     if (full) // writers that do not report errors (FFmpeg through OpenCV) stopped here
         fail(m_context, m_file, errnoText(ENOSPC));
+    if (tooLarge)
+        fail(m_context, m_file, errnoText(EFBIG));
 }
 
 void PendingFile::write(std::string_view bytes) {

@@ -263,7 +263,7 @@ CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::
     const Limits caps = limits();
     std::string text;
     try {
-        text = readInputFile(file, caps.calibrationBytes, "THIRDEYE_MAX_CALIBRATION_BYTES");
+        text = readInputFile(file, caps.calibrationBytes, limitKeys::calibrationBytes);
     } catch (const Error& e) {
         throw Error(where + ": " + e.what());
     }
@@ -277,7 +277,8 @@ CameraModel CameraModel::fromFile(const std::filesystem::path& file, const std::
     if (const int depth = nestingDepth(text); depth > caps.calibrationDepth)
         throw Error(where + ": nested " + std::to_string(depth) + " levels deep; a calibration " +
                     "file nests at most " + std::to_string(caps.calibrationDepth) +
-                    " (is it a calibration file?)");
+                    " (is it a calibration file? raise the limit with " +
+                    limitKeys::calibrationDepth + ")");
 
     // OpenCV's YAML parser loops forever on some documents whose first
     // mapping starts on the "---" line ("---x:0\n-, -\ni", found by

@@ -181,8 +181,8 @@ std::string decodeImage(Bytes bytes, int flags, cv::Mat& out) {
     const std::uint64_t cap = limits().imagePixels;
     const auto tooMany = [&](std::uint64_t w, std::uint64_t h) {
         return "declares " + std::to_string(w) + "x" + std::to_string(h) +
-               " pixels; the limit is " + std::to_string(cap) +
-               " pixels (raise it with THIRDEYE_MAX_IMAGE_PIXELS)";
+               " pixels; the limit is " + std::to_string(cap) + " pixels (raise it with " +
+               limitKeys::imagePixels + ")";
     };
     const auto header = readImageHeader(bytes);
     // Only formats whose declared size is read here are decoded: OpenCV's
@@ -225,7 +225,7 @@ std::string decodeImage(Bytes bytes, int flags, cv::Mat& out) {
 std::string readImageFile(const std::filesystem::path& file, int flags, cv::Mat& out) {
     std::string bytes;
     try {
-        bytes = readInputFile(file, limits().imageBytes, "THIRDEYE_MAX_IMAGE_BYTES");
+        bytes = readInputFile(file, limits().imageBytes, limitKeys::imageBytes);
     } catch (const Error& e) {
         out.release();
         return e.what();

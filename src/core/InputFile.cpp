@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <sys/stat.h>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/InputFile.hpp>
@@ -34,18 +35,25 @@ bool within(const std::filesystem::path& outer, const std::filesystem::path& inn
     return true;
 }
 
+// Set once per run, read by loaders on any thread.
+std::mutex g_limitsMutex;
+Limits g_limits;
+
 } // namespace
 
 Limits limits() {
     Limits l;
-    l.configBytes = fromEnv("THIRDEYE_MAX_CONFIG_BYTES", l.configBytes);
-    l.calibrationBytes = fromEnv("THIRDEYE_MAX_CALIBRATION_BYTES", l.calibrationBytes);
-    l.modelBytes = fromEnv("THIRDEYE_MAX_MODEL_BYTES", l.modelBytes);
-    l.modelVertices = fromEnv("THIRDEYE_MAX_MODEL_VERTICES", l.modelVertices);
-    l.modelInstances = fromEnv("THIRDEYE_MAX_MODEL_INSTANCES", l.modelInstances);
-    l.imagePixels = fromEnv("THIRDEYE_MAX_IMAGE_PIXELS", l.imagePixels);
-    l.imageBytes = fromEnv("THIRDEYE_MAX_IMAGE_BYTES", l.imageBytes);
+    {
+        std::lock_guard lock(g_limitsMutex);
+        l = g_limits;
+    }
+    l.configBytes = fromEnv(limitKeys::configBytes, Limits{}.configBytes);
     return l;
+}
+
+void setLimits(const Limits& caps) {
+    std::lock_guard lock(g_limitsMutex);
+    g_limits = caps;
 }
 
 std::string byteText(std::uint64_t bytes) {
@@ -86,7 +94,7 @@ std::string regularFileProblem(const std::filesystem::path& file) {
 }
 
 std::string readInputFile(const std::filesystem::path& file, std::uint64_t maxBytes,
-                          std::string_view envName) {
+                          std::string_view raiseWith) {
     if (std::string p = regularFileProblem(file); !p.empty())
         throw Error(p);
     std::FILE* f = std::fopen(file.c_str(), "rb");
@@ -95,7 +103,7 @@ std::string readInputFile(const std::filesystem::path& file, std::uint64_t maxBy
     const auto tooBig = [&](std::uint64_t size) {
         return Error("is " + (size > maxBytes + 1 ? byteText(size) : "over " + byteText(maxBytes)) +
                      "; the limit is " + byteText(maxBytes) + " (raise it with " +
-                     std::string(envName) + ")");
+                     std::string(raiseWith) + ")");
     };
     struct stat st {};
     if (::fstat(fileno(f), &st) == 0 && static_cast<std::uint64_t>(st.st_size) > maxBytes) {

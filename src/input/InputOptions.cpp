@@ -152,6 +152,38 @@ void describe(Binder& b, InputOptions& o) {
     g.field("jpegquality", &dg.jpegQuality, "JPEG compression round trip at this quality (0 = off)")
         .range(0, 100);
 
+    // Caps on what a loader reads (te::Limits, docs/reliability.md); each
+    // error that a cap causes names its key.
+    Limits& l = o.limits;
+    auto lim = b.group("limits", "Caps on what ThirdEye reads from a file before refusing it "
+                                 "(hostile input; docs/reliability.md). A configuration file's "
+                                 "own cap, 16 MiB, applies before any configuration is read: the "
+                                 "environment variable THIRDEYE_MAX_CONFIG_BYTES raises it");
+    lim.field("calibrationbytes", &l.calibrationBytes, "Size of a camera calibration file")
+        .atLeast(1)
+        .unit("bytes");
+    lim.field("calibrationdepth", &l.calibrationDepth,
+              "Nesting (maps, lists, XML elements) of a calibration file, checked before "
+              "OpenCV's recursive parser reads it")
+        .range(1, 1000);
+    lim.field("modelbytes", &l.modelBytes, "Size of a model file and of each file it refers to")
+        .atLeast(1)
+        .unit("bytes");
+    lim.field("modelvertices", &l.modelVertices,
+              "Vertices of one model, glTF node instances expanded (indices: 3 times as many)")
+        .atLeast(1);
+    lim.field("modelinstances", &l.modelInstances,
+              "glTF node instances (a node listed as a child twice counts twice)")
+        .atLeast(1);
+    lim.field("imagepixels", &l.imagePixels,
+              "Pixels (width x height) an image declares, checked before it is decoded")
+        .atLeast(1)
+        .unit("px");
+    lim.field("imagebytes", &l.imageBytes, "Size of an image file").atLeast(1).unit("bytes");
+    lim.field("shaderbytes", &l.shaderBytes, "Size of a shader file under render.shaderdir")
+        .atLeast(1)
+        .unit("bytes");
+
     // The scene renders at the input's size, rate and format.
     if (b.reading()) {
         sy.size = o.size;

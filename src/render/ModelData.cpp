@@ -7,9 +7,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <streambuf>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/ImageFile.hpp>
 #include <thirdeye/core/InputFile.hpp>
+#include <thirdeye/core/Interrupt.hpp>
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/render/ModelData.hpp>
 #include <tiny_obj_loader.h>
@@ -57,8 +59,7 @@ public:
                     std::string* err) override {
         std::string text;
         try {
-            text = readInputFile(resolveInside(m_folder, name), m_maxBytes,
-                                 "THIRDEYE_MAX_MODEL_BYTES");
+            text = readInputFile(resolveInside(m_folder, name), m_maxBytes, limitKeys::modelBytes);
         } catch (const Error& e) {
             problems.push_back("mtllib " + std::string(e.what()));
             return false;
@@ -74,6 +75,29 @@ private:
     std::uint64_t m_maxBytes;
 };
 
+// The OBJ text for tinyobjloader (one call that parses it all), handed out
+// in chunks: on SIGINT/SIGTERM the next chunk is the end of the file, so the
+// parse ends within a chunk and the loader then throws te::Interrupted.
+class InterruptibleText final : public std::streambuf {
+public:
+    explicit InterruptibleText(std::string_view text) : m_text(text) {}
+
+protected:
+    int_type underflow() override {
+        if (m_pos >= m_text.size() || interruptRequested())
+            return traits_type::eof();
+        const std::size_t n = std::min<std::size_t>(1u << 20, m_text.size() - m_pos);
+        char* begin = const_cast<char*>(m_text.data() + m_pos); // read only
+        setg(begin, begin, begin + n);
+        m_pos += n;
+        return traits_type::to_int_type(*begin);
+    }
+
+private:
+    std::string_view m_text;
+    std::size_t m_pos = 0;
+};
+
 // Before tinyobjloader parses: faces of at most 255 corners (its own limit,
 // and its triangulation is quadratic in them), vertex and corner counts
 // within the cap.
@@ -86,7 +110,8 @@ void precheckObj(std::string_view text, const std::filesystem::path& file, const
             end = text.size();
         const std::string_view line = text.substr(pos, end - pos);
         pos = end + 1;
-        ++lineNo;
+        if (++lineNo % 65536 == 0)
+            checkInterrupted("reading model '" + file.string() + "'");
         std::size_t i = line.find_first_not_of(" \t");
         if (i == std::string_view::npos || i + 1 >= line.size() ||
             (line[i + 1] != ' ' && line[i + 1] != '\t'))
@@ -95,7 +120,7 @@ void precheckObj(std::string_view text, const std::filesystem::path& file, const
             if (++vertices > caps.modelVertices)
                 throw Error("model '" + file.string() + "': more than " +
                             std::to_string(caps.modelVertices) +
-                            " vertices (raise the limit with THIRDEYE_MAX_MODEL_VERTICES)");
+                            " vertices (raise the limit with " + limitKeys::modelVertices + ")");
             // x y z must be finite numbers (tinyobjloader would read "nan" as 0 or NaN).
             const std::string coords(line.substr(i + 1));
             const char* c = coords.c_str();
@@ -141,8 +166,8 @@ void precheckObj(std::string_view text, const std::filesystem::path& file, const
             corners += n;
             if (corners > 3 * caps.modelVertices)
                 throw Error("model '" + file.string() + "': more than " +
-                            std::to_string(3 * caps.modelVertices) +
-                            " face corners (3 x THIRDEYE_MAX_MODEL_VERTICES)");
+                            std::to_string(3 * caps.modelVertices) + " face corners (3 x " +
+                            limitKeys::modelVertices + ")");
         }
     }
 }
@@ -200,7 +225,7 @@ ModelData ModelData::loadObj(const std::filesystem::path& file) {
     }
     std::string text;
     try {
-        text = readInputFile(file, caps.modelBytes, "THIRDEYE_MAX_MODEL_BYTES");
+        text = readInputFile(file, caps.modelBytes, limitKeys::modelBytes);
     } catch (const Error& e) {
         throw Error("model '" + file.string() + "': " + e.what());
     }
@@ -212,11 +237,14 @@ ModelData ModelData::loadObj(const std::filesystem::path& file) {
     std::vector<tinyobj::material_t> mats;
     std::string warn, err;
     bool ok = false;
+    const std::string doing = "loading model '" + file.string() + "'";
     {
-        std::istringstream in(text);
-        text = std::string(); // tinyobjloader keeps its own copy of what it needs
+        InterruptibleText buffer(text);
+        std::istream in(&buffer);
         ok = tinyobj::LoadObj(&attrib, &shapes, &mats, &warn, &err, &in, &mtl, true, false);
     }
+    text = std::string();
+    checkInterrupted(doing); // the parse may have stopped short
     if (!mtl.problems.empty())
         throw Error("model '" + file.string() + "': " + mtl.problems.front());
     while (!err.empty() && err.back() == '\n')
@@ -263,6 +291,8 @@ ModelData ModelData::loadObj(const std::filesystem::path& file) {
         const auto& idx = shape.mesh.indices;
         std::size_t first = 0; // of face f in idx
         for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
+            if (f % 65536 == 0)
+                checkInterrupted(doing);
             const std::size_t corners = shape.mesh.num_face_vertices[f];
             const std::size_t at = first;
             first += corners;
@@ -318,6 +348,7 @@ ModelData ModelData::loadObj(const std::filesystem::path& file) {
         }
     }
     for (auto& [matId, b] : builds) {
+        checkInterrupted(doing);
         if (b.mesh.indices.empty())
             continue;
         if (b.missingNormals) {

@@ -13,6 +13,7 @@
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/ImageFile.hpp>
 #include <thirdeye/core/InputFile.hpp>
+#include <thirdeye/core/Interrupt.hpp>
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/render/ModelData.hpp>
 #include <tiny_gltf.h>
@@ -85,7 +86,7 @@ bool confinedRead(std::vector<unsigned char>* out, std::string* err, const std::
         return false;
     }
     try {
-        const std::string bytes = readInputFile(*p, c.maxBytes, "THIRDEYE_MAX_MODEL_BYTES");
+        const std::string bytes = readInputFile(*p, c.maxBytes, limitKeys::modelBytes);
         out->assign(bytes.begin(), bytes.end());
         return true;
     } catch (const Error& e) {
@@ -179,20 +180,24 @@ public:
         m_vertices += n;
         if (n > m_caps.modelVertices || m_vertices > m_caps.modelVertices)
             fail("the scene expands to more than " + std::to_string(m_caps.modelVertices) +
-                 " vertices (node instances counted; raise the limit with "
-                 "THIRDEYE_MAX_MODEL_VERTICES)");
+                 " vertices (node instances counted; raise the limit with " +
+                 limitKeys::modelVertices + ")");
     }
     void countIndices(std::size_t n) {
         m_indices += n;
         if (n > 3 * m_caps.modelVertices || m_indices > 3 * m_caps.modelVertices)
             fail("the scene expands to more than " + std::to_string(3 * m_caps.modelVertices) +
-                 " indices (3 x THIRDEYE_MAX_MODEL_VERTICES; node instances counted)");
+                 " indices (3 x " + limitKeys::modelVertices + "; node instances counted)");
     }
     void countInstance() {
+        // Instances are where a small file turns into much work: poll here.
+        if (interruptRequested())
+            checkInterrupted("loading model '" + m_file.string() + "'");
         if (++m_instances > m_caps.modelInstances)
             fail("the scene expands to more than " + std::to_string(m_caps.modelInstances) +
                  " node instances (a node listed as a child of several parents counts once "
-                 "per path; raise the limit with THIRDEYE_MAX_MODEL_INSTANCES)");
+                 "per path; raise the limit with " +
+                 limitKeys::modelInstances + ")");
     }
     std::size_t count(int index) const { return accessor(index).count; }
 
@@ -297,7 +302,7 @@ ModelData ModelData::loadGltf(const std::filesystem::path& file) {
     }
     std::string bytes;
     try {
-        bytes = readInputFile(file, caps.modelBytes, "THIRDEYE_MAX_MODEL_BYTES");
+        bytes = readInputFile(file, caps.modelBytes, limitKeys::modelBytes);
     } catch (const Error& e) {
         throw Error("model '" + file.string() + "': " + e.what());
     }
@@ -321,12 +326,14 @@ ModelData ModelData::loadGltf(const std::filesystem::path& file) {
         throw Error("model '" + file.string() + "': larger than 4 GiB");
     const auto size = static_cast<unsigned int>(bytes.size());
     bool ok = false;
+    checkInterrupted("loading model '" + file.string() + "'"); // tinygltf's parse is one call
     try {
         ok = binary ? loader.LoadBinaryFromMemory(&gm, &err, &warn, data, size, base)
                     : loader.LoadASCIIFromString(&gm, &err, &warn, bytes.data(), size, base);
     } catch (const std::exception& e) { // nlohmann::json on malformed numbers, bad_alloc
         throw Error("model '" + file.string() + "': cannot parse (" + e.what() + ")");
     }
+    checkInterrupted("loading model '" + file.string() + "'");
     if (!confinement.refused.empty())
         throw Error("model '" + file.string() + "': " + confinement.refused.front());
     while (!err.empty() && err.back() == '\n')

@@ -229,7 +229,7 @@ ShaderFile findShaderFile(const std::string& name, const std::filesystem::path& 
         std::error_code ec;
         if (std::filesystem::exists(p, ec)) {
             try {
-                return {readInputFile(p, limits().configBytes, "THIRDEYE_MAX_CONFIG_BYTES"), p};
+                return {readInputFile(p, limits().shaderBytes, limitKeys::shaderBytes), p};
             } catch (const Error& e) {
                 throw Error("shader '" + name + "' in render.shaderdir '" + dir.string() +
                             "': " + e.what());

@@ -136,7 +136,7 @@ TEST(Hostile, OversizedCalibrationFileIsRefused) {
     Sandbox s;
     const auto f = s.put("big.yml", "%YAML:1.0\n" + std::string(5u << 20, '#'));
     EXPECT_THAT(errorOf([&] { te::CameraModel::fromFile(f); }),
-                HasSubstr("the limit is 4 MiB (raise it with THIRDEYE_MAX_CALIBRATION_BYTES)"));
+                HasSubstr("the limit is 4 MiB (raise it with limits.calibrationbytes)"));
 }
 
 // Found while fuzzing calibration files: OpenCV allocates a matrix as its
@@ -285,7 +285,7 @@ TEST(Hostile, ImagesDeclaringTooManyPixelsAreRefusedBeforeDecoding) {
     EXPECT_EQ(te::decodeImage({reinterpret_cast<const unsigned char*>(png.data()), png.size()},
                               cv::IMREAD_COLOR, out),
               "declares 30000x30000 pixels; the limit is 100000000 pixels (raise it with "
-              "THIRDEYE_MAX_IMAGE_PIXELS)");
+              "limits.imagepixels)");
     EXPECT_TRUE(out.empty());
 }
 
@@ -344,7 +344,7 @@ TEST(Hostile, ImageHeadersAreReadAsTheDecodersReadThem) {
     // A PNM width of 17 digits is 110000 for OpenCV; reading 12 digits made it 1 x 10000.
     EXPECT_EQ(decode("P6\n00000000000110000 9000\n255\n" + std::string(64, '\0')),
               "declares 110000x9000 pixels; the limit is 100000000 pixels (raise it with "
-              "THIRDEYE_MAX_IMAGE_PIXELS)");
+              "limits.imagepixels)");
     // A TIFF width stored as a LONG8 at an offset is not guessed from the offset.
     std::string tiff("II\x2a\x00\x08\x00\x00\x00", 8);
     tiff += std::string("\x01\x00", 2);                                          // 1 entry

@@ -3,27 +3,33 @@
 // folder), never more than a stated number of bytes, every file a loader
 // refers to resolved inside the referring file's folder.
 //
-// The caps (Limits) have defaults that no real ThirdEye input comes near and
-// can be raised through environment variables, read when the cap is used
-// (they apply before any configuration is read, so they cannot be keys of it):
+// The caps (Limits) have defaults that no real ThirdEye input comes near. All
+// but one are configuration keys, the `limits` group (declared with the input
+// options, docs/configuration.md), set for the process by the program once it
+// has read its configuration (setLimits) and named in every error:
 //
-//   THIRDEYE_MAX_CONFIG_BYTES       16 MiB   .plf configuration files
-//   THIRDEYE_MAX_CALIBRATION_BYTES   4 MiB   camera calibration files (YAML, JSON, XML)
-//   THIRDEYE_MAX_MODEL_BYTES       512 MiB   a model file and each file it refers to
-//   THIRDEYE_MAX_MODEL_VERTICES     50 M     vertices of one model, instances expanded
-//   THIRDEYE_MAX_MODEL_INSTANCES   100 k     glTF node instances (a node listed twice counts twice)
-//   THIRDEYE_MAX_IMAGE_PIXELS      100 M     pixels of one image (width x height)
-//   THIRDEYE_MAX_IMAGE_BYTES       512 MiB   bytes of one image file
+//   limits.calibrationbytes     4 MiB   camera calibration files (YAML, JSON, XML)
+//   limits.calibrationdepth     64      nesting of a calibration file
+//   limits.modelbytes         512 MiB   a model file and each file it refers to
+//   limits.modelvertices       50 M     vertices of one model, instances expanded
+//   limits.modelinstances     100 k     glTF node instances (a node listed twice counts twice)
+//   limits.imagepixels        100 M     pixels of one image (width x height)
+//   limits.imagebytes         512 MiB   bytes of one image file
+//   limits.shaderbytes         16 MiB   a shader file under render.shaderdir
+//
+// The cap on a configuration file itself applies before any configuration is
+// read, so it cannot be a key of one: the environment variable
+// THIRDEYE_MAX_CONFIG_BYTES (16 MiB) raises it.
 //
 //   std::string text = te::readInputFile("camera.yml", te::limits().calibrationBytes,
-//                                        "THIRDEYE_MAX_CALIBRATION_BYTES");
-//   auto tex = te::resolveInside("models/duck", "textures/duck.png");   //
-//   models/duck/textures/duck.png te::resolveInside("models/duck", "../../etc/passwd"); // throws
-//   te::Error
+//                                        te::limitKeys::calibrationBytes);
+//   auto tex = te::resolveInside("models/duck", "textures/duck.png");
+//   // models/duck/textures/duck.png
+//   te::resolveInside("models/duck", "../../etc/passwd");   // throws te::Error
 //
 // Errors are te::Error with the reason only ("is a character device, not a
-// regular file", "is 7.0 GiB; the limit is 16 MiB (raise it with
-// THIRDEYE_MAX_CONFIG_BYTES)"): callers put the key or file in front.
+// regular file", "is 7.0 GiB; the limit is 4 MiB (raise it with
+// limits.calibrationbytes)"): callers put the key or file in front.
 #pragma once
 
 #include <cstdint>
@@ -34,7 +40,7 @@
 namespace te {
 
 struct Limits {
-    std::uint64_t configBytes = 16ull << 20;
+    std::uint64_t configBytes = 16ull << 20; // THIRDEYE_MAX_CONFIG_BYTES, not a key
     std::uint64_t calibrationBytes = 4ull << 20;
     int calibrationDepth = 64; // nesting of maps, lists or XML elements
     std::uint64_t modelBytes = 512ull << 20;
@@ -42,10 +48,31 @@ struct Limits {
     std::uint64_t modelInstances = 100'000;
     std::uint64_t imagePixels = 100'000'000;
     std::uint64_t imageBytes = 512ull << 20;
+    std::uint64_t shaderBytes = 16ull << 20;
 };
 
-/// The caps, each from its environment variable when set to a positive number.
+/// The keys that raise each cap, for messages (and the schema's declaration).
+namespace limitKeys {
+inline constexpr const char* configBytes = "THIRDEYE_MAX_CONFIG_BYTES"; // an environment variable
+inline constexpr const char* calibrationBytes = "limits.calibrationbytes";
+inline constexpr const char* calibrationDepth = "limits.calibrationdepth";
+inline constexpr const char* modelBytes = "limits.modelbytes";
+inline constexpr const char* modelVertices = "limits.modelvertices";
+inline constexpr const char* modelInstances = "limits.modelinstances";
+inline constexpr const char* imagePixels = "limits.imagepixels";
+inline constexpr const char* imageBytes = "limits.imagebytes";
+inline constexpr const char* shaderBytes = "limits.shaderbytes";
+} // namespace limitKeys
+
+/// The caps in force: the last setLimits() (the defaults until then), with
+/// configBytes from THIRDEYE_MAX_CONFIG_BYTES when that is set to a positive
+/// number (an error otherwise).
 Limits limits();
+
+/// Sets the caps for the whole process (configBytes is ignored: it is the
+/// environment's). Programs call it once their configuration is read, before
+/// any loader runs; loaders on other threads see it from then on.
+void setLimits(const Limits& caps);
 
 /// "12 MiB", "3.5 GiB": for messages.
 std::string byteText(std::uint64_t bytes);
@@ -57,11 +84,11 @@ std::string byteText(std::uint64_t bytes);
 std::string regularFileProblem(const std::filesystem::path& file);
 
 /// The whole of `file`, refused (te::Error, reason only) when it is not a
-/// regular file or holds more than `maxBytes` (`envName` is the variable that
-/// raises the cap, named in the message). Reads at most maxBytes + 1 bytes, so
+/// regular file or holds more than `maxBytes` (`raiseWith`, the key or
+/// variable that raises the cap, is named in the message). Reads at most maxBytes + 1 bytes, so
 /// a file that grows while read is refused too.
 std::string readInputFile(const std::filesystem::path& file, std::uint64_t maxBytes,
-                          std::string_view envName);
+                          std::string_view raiseWith);
 
 /// `%XX` sequences decoded (URI style); throws te::Error on a malformed one or
 /// one that decodes to a NUL byte.

@@ -11,7 +11,8 @@
 //   }
 //
 // declareInputParameters() declares every key (defaults, ranges, units,
-// docs: see docs/configuration.md); inputOptions() reads a validated list
+// docs: see docs/configuration.md) and the `limits` group of caps on what
+// loaders read (docs/reliability.md); inputOptions() reads a validated list
 // back; makeFrameSource() opens the chosen source (te::Error when it cannot).
 //
 //   te::InputOptions o = te::inputOptions(config);
@@ -20,6 +21,7 @@
 
 #include <memory>
 #include <string>
+#include <thirdeye/core/InputFile.hpp>
 #include <thirdeye/input/FrameSource.hpp>
 #include <thirdeye/input/SyntheticScene.hpp>
 #include <vector>
@@ -46,6 +48,10 @@ struct InputOptions {
     double cameraTimeout = 2;         // camera: seconds without a frame before it counts as stopped
     std::int64_t syntheticFrames = 0; // synthetic: frames in the stream (0 = endless)
     SyntheticOptions synthetic;       // size, fps and pixelFormat are taken from above
+    /// The `limits` group: the caps every loader applies (te::Limits), here
+    /// because every program that reads a configuration declares the input
+    /// options. The program passes them to te::setLimits() before loading.
+    Limits limits;
 };
 
 template <>

@@ -8,7 +8,7 @@
 //
 // Files are hostile input: an include or shader name must resolve inside the
 // shader folder (te::resolveInside: no absolute paths, no '..' out), and each
-// file is a regular file of at most te::limits().configBytes.
+// file is a regular file of at most te::limits().shaderBytes (limits.shaderbytes).
 //
 //   te::ExpandedShader e = te::expandShader("model.frag", text, "shaders", {"USE_TEXTURE"});
 //   glShaderSource(s, 1, &e.text ...);
