@@ -31,17 +31,21 @@ void prepareOutputFile(const std::filesystem::path& file, const std::string& key
 void writeImageFile(const std::filesystem::path& file, const cv::Mat& image,
                     const std::string& key) {
     prepareOutputFile(file, key);
-    PendingFile pending(file, key);
+    // Encoded in memory and written through PendingFile's checked writes:
+    // cv::imwrite reports a failed write only as `false` (and deletes the
+    // file), without the reason.
+    std::vector<unsigned char> encoded;
     bool ok = false;
     try {
-        ok = cv::imwrite(pending.temp().string(), image);
+        ok = cv::imencode(file.extension().string(), image, encoded);
     } catch (const cv::Exception& e) {
         throw Error(key + ": cannot write '" + file.string() + "': " + e.err);
     }
     if (!ok)
         throw Error(key + ": cannot write '" + file.string() +
-                    "' (OpenCV has no encoder for its extension, or the disk is full)");
-    pending.sync();
+                    "' (OpenCV has no encoder for its extension)");
+    PendingFile pending(file, key);
+    pending.write({reinterpret_cast<const char*>(encoded.data()), encoded.size()});
     pending.commit();
 }
 

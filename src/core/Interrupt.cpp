@@ -28,7 +28,10 @@ InterruptScope::InterruptScope() {
 }
 
 InterruptScope::~InterruptScope() {
-    --g_depth;
+    if (--g_depth == 0) { // outside every scope nothing is interrupted
+        g_flag = false;
+        g_signal = 0;
+    }
     std::signal(SIGINT, m_previousInt);
     std::signal(SIGTERM, m_previousTerm);
 }

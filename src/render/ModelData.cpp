@@ -98,9 +98,8 @@ private:
     std::size_t m_pos = 0;
 };
 
-// Before tinyobjloader parses: faces of at most 255 corners (its own limit,
-// and its triangulation is quadratic in them), vertex and corner counts
-// within the cap.
+// Before tinyobjloader parses: faces of at most 255 corners (it records a
+// face's corner count in one byte), vertex and corner counts within the cap.
 void precheckObj(std::string_view text, const std::filesystem::path& file, const Limits& caps) {
     std::uint64_t vertices = 0, corners = 0;
     std::size_t lineNo = 0;
@@ -161,8 +160,9 @@ void precheckObj(std::string_view text, const std::filesystem::path& file, const
             if (n > 255)
                 throw Error("model '" + file.string() + "':" + std::to_string(lineNo) +
                             ": a face with " + std::to_string(n) +
-                            " corners; ThirdEye reads faces of at most 255 (triangulate it "
-                            "in a modelling tool)");
+                            " corners; ThirdEye reads faces of at most 255, the most its OBJ "
+                            "parser (tinyobjloader) can record (triangulate it in a modelling "
+                            "tool)");
             corners += n;
             if (corners > 3 * caps.modelVertices)
                 throw Error("model '" + file.string() + "': more than " +
@@ -241,7 +241,8 @@ ModelData ModelData::loadObj(const std::filesystem::path& file) {
     {
         InterruptibleText buffer(text);
         std::istream in(&buffer);
-        ok = tinyobj::LoadObj(&attrib, &shapes, &mats, &warn, &err, &in, &mtl, true, false);
+        // triangulate = false: faces are triangulated below, in linear time.
+        ok = tinyobj::LoadObj(&attrib, &shapes, &mats, &warn, &err, &in, &mtl, false, false);
     }
     text = std::string();
     checkInterrupted(doing); // the parse may have stopped short
@@ -296,17 +297,19 @@ ModelData ModelData::loadObj(const std::filesystem::path& file) {
             const std::size_t corners = shape.mesh.num_face_vertices[f];
             const std::size_t at = first;
             first += corners;
-            if (corners != 3 || first > idx.size())
-                continue; // a degenerate face (triangulation leaves only triangles)
+            if (corners < 3 || first > idx.size())
+                continue; // a degenerate face
             const int matId = shape.mesh.material_ids.size() > f ? shape.mesh.material_ids[f] : -1;
             Build& b = builds[matId >= 0 && matId < defaultMaterial ? matId : defaultMaterial];
-            for (int k = 0; k < 3; ++k) {
-                const auto& i = idx[at + static_cast<std::size_t>(k)];
-                if (i.vertex_index < 0 || static_cast<std::size_t>(i.vertex_index) >= vCount)
+            for (std::size_t k = 0; k < corners; ++k) {
+                const int v = idx[at + k].vertex_index;
+                if (v < 0 || static_cast<std::size_t>(v) >= vCount)
                     throw Error("model '" + file.string() + "': face " + std::to_string(f + 1) +
-                                " of '" + shape.name + "' uses vertex " +
-                                std::to_string(i.vertex_index + 1) + " but the file has " +
-                                std::to_string(vCount));
+                                " of '" + shape.name + "' uses vertex " + std::to_string(v + 1) +
+                                " but the file has " + std::to_string(vCount));
+            }
+            // One corner's vertex in this part (unified per position, normal, uv).
+            const auto vertexOf = [&](const tinyobj::index_t& i) -> std::uint32_t {
                 const int ni =
                     (i.normal_index >= 0 && static_cast<std::size_t>(i.normal_index) < nCount)
                         ? i.normal_index
@@ -343,7 +346,37 @@ ModelData ModelData::loadObj(const std::filesystem::path& file) {
                              .emplace(key, static_cast<std::uint32_t>(b.mesh.positions.size() - 1))
                              .first;
                 }
-                b.mesh.indices.push_back(it->second);
+                return it->second;
+            };
+            // Triangulated here, in time linear in the corners (tinyobjloader's
+            // ear clipping is quadratic to cubic in them: a file of 255-corner
+            // faces took minutes). A quad is split along its shorter diagonal,
+            // as tinyobjloader does; a larger polygon becomes a fan from its
+            // first corner, exact for the convex polygons modelling tools
+            // export (as three.js's OBJ loader does).
+            const auto corner = [&](std::size_t k) { return idx[at + k]; };
+            const auto triangle = [&](std::size_t p, std::size_t q, std::size_t r) {
+                b.mesh.indices.push_back(vertexOf(corner(p)));
+                b.mesh.indices.push_back(vertexOf(corner(q)));
+                b.mesh.indices.push_back(vertexOf(corner(r)));
+            };
+            if (corners == 4) {
+                const auto position = [&](std::size_t k) {
+                    const auto v = static_cast<std::size_t>(corner(k).vertex_index);
+                    return glm::vec3(attrib.vertices[3 * v], attrib.vertices[3 * v + 1],
+                                     attrib.vertices[3 * v + 2]);
+                };
+                const glm::vec3 d02 = position(2) - position(0), d13 = position(3) - position(1);
+                if (glm::dot(d02, d02) < glm::dot(d13, d13)) {
+                    triangle(0, 1, 2);
+                    triangle(0, 2, 3);
+                } else {
+                    triangle(0, 1, 3);
+                    triangle(1, 2, 3);
+                }
+            } else {
+                for (std::size_t k = 1; k + 1 < corners; ++k)
+                    triangle(0, k, k + 1);
             }
         }
     }

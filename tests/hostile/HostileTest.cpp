@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -25,9 +27,11 @@
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/ImageFile.hpp>
 #include <thirdeye/core/InputFile.hpp>
+#include <thirdeye/core/Interrupt.hpp>
 #include <thirdeye/render/ModelData.hpp>
 #include <thirdeye/render/Shader.hpp>
 #include <thirdeye/render/ShaderSource.hpp>
+#include <thread>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -89,6 +93,20 @@ Result cli(const std::string& args, const std::string& env = "") {
     return te::test::runCommand(env + " '" + std::string(THIRDEYE_CLI) + "' " + args + " 2>&1");
 }
 #endif
+
+double seconds(std::chrono::steady_clock::time_point since) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// The caps, as a program sets them from its limits.* keys; restored after.
+struct CapsFor {
+    explicit CapsFor(const std::function<void(te::Limits&)>& change) {
+        te::Limits l = te::limits();
+        change(l);
+        te::setLimits(l);
+    }
+    ~CapsFor() { te::setLimits(te::Limits{}); }
+};
 
 std::string repeat(const std::string& s, int n) {
     std::string out;
@@ -262,10 +280,56 @@ TEST(Hostile, ObjFaceOfManyCornersIsRefusedAtOnce) {
         obj += " " + std::to_string(i);
     obj += "\n";
     const auto f = s.put("huge-face.obj", obj);
+    const auto t0 = std::chrono::steady_clock::now();
     EXPECT_EQ(errorOf([&] { te::ModelData::loadObj(f); }),
               "model '" + f.string() +
-                  "':300001: a face with 300000 corners; ThirdEye reads faces of at most 255 "
-                  "(triangulate it in a modelling tool)");
+                  "':300001: a face with 300000 corners; ThirdEye reads faces of at most 255, "
+                  "the most its OBJ parser (tinyobjloader) can record (triangulate it in a "
+                  "modelling tool)");
+    EXPECT_LT(seconds(t0), 2.0); // was 174 s
+}
+
+// Faces within the bound are triangulated in linear time: 20 000 faces of
+// 255 corners (5 million corners) took 10 s through tinyobjloader's ear
+// clipping, and a 512 MiB file of them minutes.
+TEST(Hostile, ObjFacesAreTriangulatedInLinearTime) {
+    Sandbox s;
+    const int n = 255, faces = 20000;
+    std::string obj;
+    for (int i = 0; i < n; ++i)
+        obj += "v " + std::to_string(std::cos(2 * M_PI * i / n)) + " " +
+               std::to_string(std::sin(2 * M_PI * i / n)) + " 0\n";
+    std::string face = "f";
+    for (int i = 1; i <= n; ++i)
+        face += " " + std::to_string(i);
+    face += "\n";
+    for (int k = 0; k < faces; ++k)
+        obj += face;
+    const auto f = s.put("many-faces.obj", obj);
+    const auto t0 = std::chrono::steady_clock::now();
+    const te::ModelData m = te::ModelData::loadObj(f);
+    EXPECT_LT(seconds(t0), 4.0);
+    EXPECT_EQ(m.triangleCount(), static_cast<std::size_t>(faces) * (n - 2));
+
+    // A convex pentagon is a fan from its first corner; a quad is split along
+    // its shorter diagonal (here 2-4, so the triangles are 1 2 4 and 2 3 4).
+    const auto g = s.put("shapes.obj", "v 0 0 0\nv 4 0 0\nv 5 1 0\nv 0 1 0\nv 2 3 0\n"
+                                       "f 1 2 3 5 4\nf 1 2 3 4\n");
+    const te::ModelData shapes = te::ModelData::loadObj(g);
+    ASSERT_EQ(shapes.parts.size(), 1u);
+    const auto& mesh = shapes.parts[0].mesh;
+    ASSERT_EQ(mesh.indices.size(), 15u);
+    std::vector<glm::vec3> corners;
+    for (auto i : mesh.indices)
+        corners.push_back(mesh.positions[i]);
+    EXPECT_EQ(corners[0], glm::vec3(0, 0, 0)); // fan: 1 2 3, 1 3 5, 1 5 4
+    EXPECT_EQ(corners[4], glm::vec3(5, 1, 0));
+    EXPECT_EQ(corners[5], glm::vec3(2, 3, 0));
+    EXPECT_EQ(corners[6], glm::vec3(0, 0, 0));
+    EXPECT_EQ(corners[8], glm::vec3(0, 1, 0));
+    EXPECT_EQ(corners[9], glm::vec3(0, 0, 0)); // quad: 1 2 4, 2 3 4
+    EXPECT_EQ(corners[11], glm::vec3(0, 1, 0));
+    EXPECT_EQ(corners[12], glm::vec3(4, 0, 0));
 }
 
 TEST(Hostile, ObjNonFiniteVerticesAreErrors) {
@@ -374,6 +438,80 @@ TEST(Hostile, TruncatedJpegIsAnError) {
               "the JPEG data is truncated (no end-of-image marker)");
 }
 
+// ---- the caps are configuration keys, named in their errors ----------------
+
+TEST(Hostile, CapsComeFromTheLimitsKeysAndTheirErrorsNameThem) {
+    Sandbox s;
+    const auto obj = s.put("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    {
+        CapsFor caps([](te::Limits& l) { l.modelVertices = 2; });
+        EXPECT_EQ(errorOf([&] { te::ModelData::loadObj(obj); }),
+                  "model '" + obj.string() +
+                      "': more than 2 vertices (raise the limit with limits.modelvertices)");
+    }
+    EXPECT_EQ(te::ModelData::loadObj(obj).triangleCount(), 1u); // the default again
+    const auto yml = s.put("cam.yml", "%YAML:1.0\n" + std::string(200, '#') + "\n");
+    CapsFor caps([](te::Limits& l) { l.calibrationBytes = 100; });
+    EXPECT_THAT(errorOf([&] { te::CameraModel::fromFile(yml); }),
+                HasSubstr("the limit is 100 bytes (raise it with limits.calibrationbytes)"));
+}
+
+// ---- signals ----------------------------------------------------------------
+
+// Every stage of loading a model polls the interrupt flag: a signal that came
+// before or during the load ends it with te::Interrupted.
+TEST(Hostile, ModelLoadersStopOnAnInterrupt) {
+    Sandbox s;
+    const auto obj = s.put("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const auto gl = s.put("tri.gltf", gltf("3", R"([{"mesh":0}])"));
+    {
+        te::InterruptScope scope;
+        te::requestInterrupt(SIGTERM);
+        for (const auto& f : {obj, gl}) {
+            try {
+                te::ModelData::load(f);
+                ADD_FAILURE() << "no te::Interrupted for " << f;
+            } catch (const te::Interrupted& e) {
+                EXPECT_EQ(e.exitCode(), 143);
+                EXPECT_EQ(std::string(e.what()),
+                          "interrupted (SIGTERM) while loading model '" + f.string() + "'");
+            }
+        }
+    }
+    EXPECT_FALSE(te::interruptRequested()); // the scope ended: the flag with it
+    te::InterruptScope fresh;
+    EXPECT_EQ(te::ModelData::load(obj).triangleCount(), 1u);
+}
+
+// During the one long call into tinyobjloader: the text is handed to it in
+// chunks and ends at the next one.
+TEST(Hostile, ObjLoadingStopsPromptlyMidParse) {
+    Sandbox s;
+    std::string obj;
+    obj.reserve(120u << 20);
+    for (int i = 0; i < 3000000; ++i)
+        obj += "v 0.123456 1.234567 2.345678\nvn 0 0 1\nf -1//-1 -1//-1 -1//-1\n";
+    const auto f = s.put("big.obj", obj);
+    obj.clear();
+    te::InterruptScope scope;
+    std::thread signaller([] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        te::requestInterrupt(SIGINT);
+    });
+    const auto t0 = std::chrono::steady_clock::now();
+    std::string message = "(finished)";
+    try {
+        te::ModelData::loadObj(f);
+    } catch (const te::Interrupted& e) {
+        message = e.what();
+    }
+    const double took = seconds(t0);
+    signaller.join();
+    EXPECT_THAT(message, HasSubstr("interrupted (SIGINT) while "));
+    EXPECT_THAT(message, HasSubstr("model '" + f.string() + "'"));
+    EXPECT_LT(took, 2.0);
+}
+
 #ifdef THIRDEYE_CLI
 TEST(Hostile, DevicesAndFifosAreNotReadAsConfigurations) {
     const Result r = cli("config check /dev/zero");
@@ -444,6 +582,84 @@ TEST(Hostile, TrackStopsOnSigtermAndKeepsItsOutputWhole) {
     ASSERT_FALSE(text.empty());
     EXPECT_EQ(text.back(), '\n'); // whole lines only
 }
+
+// `thirdeye run` on a model whose loading takes for ever (an instance bomb
+// with the cap raised): SIGTERM ends it within a second, with the reason,
+// exit code 143 and no output.
+TEST(Hostile, RunStopsOnSigtermWhileLoadingAModel) {
+    Sandbox s;
+    std::string nodes = "[";
+    for (int i = 0; i < 40; ++i)
+        nodes += R"({"children":[)" + std::to_string(i + 1) + "," + std::to_string(i + 1) + "]},";
+    nodes += R"({"mesh":0}])";
+    const auto model = s.put("slow.gltf", gltf("3", nodes));
+    const auto out = s.work / "x.mp4";
+    const std::string cmd =
+        "'" + std::string(THIRDEYE_CLI) +
+        "' run --demo model --headless --frames 5 --set input.size.width=160 --set "
+        "input.size.height=120 --set limits.modelinstances=100000000000000 --set model.file='" +
+        model.string() + "' --output '" + out.string() + "' >'" + (s.root / "log").string() +
+        "' 2>&1 & pid=$!; sleep 3; kill -TERM $pid; t0=$(date +%s%N); wait $pid; rc=$?; "
+        "echo rc=$rc ms=$(( ($(date +%s%N) - t0) / 1000000 ))";
+    const Result r = te::test::runCommand(cmd);
+    const std::string log = read(s.root / "log");
+    EXPECT_THAT(r.out, HasSubstr("rc=143 ")) << log;
+    const auto ms = std::stol(r.out.substr(r.out.find("ms=") + 3));
+    EXPECT_LT(ms, 1500) << log;
+    EXPECT_THAT(log,
+                HasSubstr("interrupted (SIGTERM) while loading model '" + model.string() + "'"));
+    EXPECT_EQ(s.names(), std::vector<std::string>{"slow.gltf"}); // no video, no temporary
+}
+
+TEST(Hostile, ALimitsKeyRaisesOrLowersACapFromTheCommandLine) {
+    Sandbox s;
+    const auto img = s.work / "a.png";
+    cv::imwrite(img.string(), cv::Mat(48, 64, CV_8UC3, cv::Scalar(255, 255, 255)));
+    const Result low =
+        cli("track -q --frames 1 '" + img.string() + "' --set limits.imagepixels=100");
+    EXPECT_EQ(low.code, 1);
+    EXPECT_THAT(low.out, HasSubstr("declares 64x48 pixels; the limit is 100 pixels (raise it with "
+                                   "limits.imagepixels)"));
+    const Result ok =
+        cli("track -q --frames 1 '" + img.string() + "' --set limits.imagepixels=3072");
+    EXPECT_EQ(ok.code, 0) << ok.out;
+    const Result bad = cli("config check --set limits.imagepixels=0");
+    EXPECT_EQ(bad.code, 1);
+    EXPECT_THAT(bad.out, HasSubstr("limits.imagepixels"));
+}
+
+// A full disk (here the file size limit, RLIMIT_FSIZE through `ulimit -f`,
+// with SIGXFSZ ignored so that write() fails with EFBIG): every output of the
+// commands keeps the old file and exits 1 with the system's reason.
+TEST(Hostile, AFullDiskFailsEveryCommandsOutputAndKeepsTheOldFile) {
+    Sandbox s;
+    const std::string small = " --set input.size.width=320 --set input.size.height=240";
+    const std::string run = "run --demo model --headless" + small;
+    struct Case {
+        std::string name, args;
+        int blocks; // of 512 bytes
+    };
+    const std::vector<Case> cases = {
+        {"x.mp4", run + " --frames 30", 100},
+        {"x.avi", run + " --frames 30 --set output.codec=MJPG", 100},
+        {"x.png", run + " --frames 2", 2},
+        {"x.jsonl", "track -q --frames 300" + small, 4},
+    };
+    for (const auto& c : cases) {
+        const auto out = s.put(c.name, "the old file");
+        const Result r = te::test::runCommand(
+            "trap '' XFSZ; ulimit -f " + std::to_string(c.blocks) + "; '" +
+            std::string(THIRDEYE_CLI) + "' " + c.args + " --output '" + out.string() + "' 2>&1");
+        EXPECT_EQ(r.code, 1) << c.name << ": " << r.out;
+        EXPECT_THAT(r.out, HasSubstr("'" + out.string() + "'")) << c.name;
+        EXPECT_THAT(r.out, HasSubstr(std::strerror(EFBIG))) << c.name;
+        EXPECT_THAT(r.out, Not(HasSubstr("wrote"))) << c.name;
+        EXPECT_EQ(read(out), "the old file") << c.name;
+        EXPECT_EQ(s.names(), std::vector<std::string>{c.name}) << c.name; // no temporary left
+        fs::remove(out);
+    }
+}
+
 #endif
 
 // ---- files outside their folder -------------------------------------------

@@ -45,7 +45,8 @@ private:
 
 /// Installs handlers for SIGINT and SIGTERM that set the flag, and clears
 /// it (the outermost scope only: an inner one keeps a signal that came); the
-/// destructor restores the previous handlers. For the main thread.
+/// destructor restores the previous handlers (and the outermost clears the
+/// flag again). For the main thread.
 class InterruptScope {
 public:
     InterruptScope();
