@@ -290,8 +290,8 @@ TEST(Hostile, ObjFaceOfManyCornersIsRefusedAtOnce) {
 }
 
 // Faces within the bound are triangulated in linear time: 20 000 faces of
-// 255 corners (5 million corners) took 10 s through tinyobjloader's ear
-// clipping, and a 512 MiB file of them minutes.
+// 255 corners (5 million corners) spent 7.2 s in tinyobjloader's ear
+// clipping (1.9 s now in all), and a 512 MiB file of them minutes.
 TEST(Hostile, ObjFacesAreTriangulatedInLinearTime) {
     Sandbox s;
     const int n = 255, faces = 20000;
