@@ -13,8 +13,10 @@
 #include <opencv2/calib3d.hpp>
 #include <string>
 #include <thirdeye/calib/CalibrationJob.hpp>
+#include <thirdeye/config/Schema.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
+#include <thirdeye/input/InputOptions.hpp>
 #include <vector>
 
 namespace te::cli {
@@ -47,6 +49,7 @@ struct CalibrateArgs {
     int every = 0, maxViews = 40;
     double duration = 120;
     std::string coverageGrid = "12x9";
+    std::vector<std::string> limits; // --set limits.KEY=VALUE
     bool fixAspect = false, zeroTangent = false, fixK3 = false, rational = false,
          fixPrincipalPoint = false, verbose = false, thorough = false;
 };
@@ -132,11 +135,23 @@ Command addCalibrateCommand(CLI::App& app) {
                   "Chessboard: search every view fully, also those a quick check rejects (slow "
                   "on views without a board)");
     cmd->add_flag("-v,--verbose", a->verbose, "Also log every rejected video frame");
+    cmd->add_option("--set", a->limits,
+                    "Raise or lower a cap on what is read: limits.KEY=VALUE, e.g. "
+                    "limits.imagepixels=200000000 (docs/reliability.md; repeatable)")
+        ->type_name("limits.KEY=VALUE")
+        ->allow_extra_args(false);
 
     return {
         cmd, [a]() -> int {
             if (a->verbose)
                 setLogLevel(LogLevel::Debug);
+            // The caps (limits.*): calibrate reads no configuration file.
+            for (const auto& o : a->limits)
+                if (o.rfind("limits.", 0) != 0)
+                    throw Error("--set '" + o + "': calibrate takes only limits.* keys");
+            Schema schema;
+            declareInputParameters(schema);
+            setLimits(inputOptions(loadConfiguration(schema, {}, a->limits)).limits);
             CalibrationJob job;
             job.input.images = a->images;
             job.input.video = a->video;

@@ -53,15 +53,32 @@ void checkDeclaredSize(const cv::FileNode& node, const std::string& what) {
                     " dimensions; a calibration matrix has at most 2");
     double values = 1;
     std::string shown;
+    bool sized = true;
     for (const auto& d : dims) {
         const int v = static_cast<int>(d); // 0 when missing; negative: OpenCV refuses it
         shown += (shown.empty() ? "" : "x") + std::to_string(v);
         if (v >= 1)
             values *= v;
+        else
+            sized = false;
     }
     if (values > kMaxValues)
         throw Error(what + " declares " + shown + " values; a calibration matrix holds at most " +
                     std::to_string(static_cast<int>(kMaxValues)));
+    // OpenCV asserts (nelems == m.total()*m.channels(), its own text) when the
+    // data does not fill the declared size: say it in the file's terms.
+    const cv::FileNode data = node["data"];
+    if (sized && data.isSeq()) {
+        const std::string dt = node["dt"].isString() ? node["dt"].string() : std::string();
+        const int channels = !dt.empty() && dt[0] >= '1' && dt[0] <= '4' ? dt[0] - '0' : 1;
+        const double declared = values * channels;
+        if (static_cast<double>(data.size()) != declared)
+            throw Error(
+                what + " is " + shown +
+                (channels > 1 ? " x " + std::to_string(channels) + " channels" : std::string()) +
+                " (" + std::to_string(static_cast<int>(declared)) + " values) but its data holds " +
+                std::to_string(data.size()));
+    }
 }
 
 cv::Mat readMatrix(const cv::FileNode& node, const std::string& what) {

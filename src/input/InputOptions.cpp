@@ -176,8 +176,9 @@ void describe(Binder& b, InputOptions& o) {
               "glTF node instances (a node listed as a child twice counts twice)")
         .atLeast(1);
     lim.field("imagepixels", &l.imagePixels,
-              "Pixels (width x height) an image declares, checked before it is decoded")
-        .atLeast(1)
+              "Pixels (width x height) an image declares, checked before it is decoded "
+              "(OpenCV's decoders refuse more than 2^30)")
+        .range(1, 1 << 30)
         .unit("px");
     lim.field("imagebytes", &l.imageBytes, "Size of an image file").atLeast(1).unit("bytes");
     lim.field("shaderbytes", &l.shaderBytes, "Size of a shader file under render.shaderdir")

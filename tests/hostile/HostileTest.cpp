@@ -198,6 +198,13 @@ TEST(Hostile, CalibrationFilesOpenCvChokesOnAreErrors) {
     EXPECT_THAT(errorOf([&] { te::CameraModel::fromFile(g); }),
                 HasSubstr("tracker.calibrationfile: '" + g.string() +
                           "': malformed calibration file (OpenCV's parser failed: "));
+    // Data that does not fill the declared size: OpenCV's own "Assertion
+    // failed ... nelems == m.total()*m.channels()" was the message.
+    const auto h = s.put("short.yml", "%YAML:1.0\ncamera_matrix: !!opencv-matrix\n   rows: 3\n"
+                                      "   cols: 3\n   dt: d\n   data: [ 1., 0., 2. ]\n");
+    EXPECT_EQ(errorOf([&] { te::CameraModel::fromFile(h); }),
+              "tracker.calibrationfile: '" + h.string() +
+                  "': node 'camera_matrix' is 3x3 (9 values) but its data holds 3");
 }
 
 // Found by fuzz_camera: OpenCV's XML parser read a null pointer after a NUL byte.
