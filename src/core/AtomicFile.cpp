@@ -130,9 +130,21 @@ const std::filesystem::path& PendingFile::temp() {
     std::error_code ec;
     m_target = m_file;
     if (std::filesystem::is_symlink(m_file, ec)) {
-        const auto real = std::filesystem::weakly_canonical(m_file, ec);
-        if (!ec)
-            m_target = real;
+        struct stat target {};
+        if (::stat(m_file.c_str(), &target) == 0) {
+            const auto real = std::filesystem::weakly_canonical(m_file, ec);
+            if (!ec)
+                m_target = real;
+        } else {
+            // A link to a file not made yet: followed link by link, so that
+            // it is written through too (weakly_canonical stops at it).
+            for (int hops = 0; hops < 40 && std::filesystem::is_symlink(m_target, ec); ++hops) {
+                const auto next = std::filesystem::read_symlink(m_target, ec);
+                if (ec)
+                    break;
+                m_target = next.is_absolute() ? next : m_target.parent_path() / next;
+            }
+        }
     }
     struct stat st {};
     if (::stat(m_target.c_str(), &st) == 0) {

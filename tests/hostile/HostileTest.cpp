@@ -794,6 +794,13 @@ TEST(Hostile, SymlinksAreWrittenThroughAndDevicesInPlace) {
     te::writeFileAtomically(s.work / "link.txt", "new");
     EXPECT_TRUE(fs::is_symlink(s.work / "link.txt"));
     EXPECT_EQ(read(real), "new");
+    // A link to a file not made yet (relative, through a second link) too.
+    fs::create_symlink("second.txt", s.work / "first.txt");
+    fs::create_symlink("made.txt", s.work / "second.txt");
+    te::writeFileAtomically(s.work / "first.txt", "made");
+    EXPECT_TRUE(fs::is_symlink(s.work / "first.txt"));
+    EXPECT_TRUE(fs::is_symlink(s.work / "second.txt"));
+    EXPECT_EQ(read(s.work / "made.txt"), "made");
     te::writeFileAtomically("/dev/null", "discarded"); // not replaced by a regular file
     struct stat st {};
     ASSERT_EQ(::stat("/dev/null", &st), 0);
