@@ -618,6 +618,20 @@ TEST(Hostile, RunStopsOnSigtermWhileLoadingAModel) {
     EXPECT_EQ(s.names(), std::vector<std::string>{"slow.gltf"}); // no video, no temporary
 }
 
+// A command without a handler (bench, calibrate, markers) ends at once by
+// the signal's default action, and publishes nothing it had not finished.
+TEST(Hostile, BenchStopsOnSigtermAtOnceWithoutAReport) {
+    Sandbox s;
+    const auto out = s.work / "bench";
+    const Result r = te::test::runCommand(
+        "'" + std::string(THIRDEYE_CLI) + "' bench --quick --out '" + out.string() +
+        "' >/dev/null 2>&1 & pid=$!; sleep 2; kill -TERM $pid; t0=$(date +%s%N); wait $pid; "
+        "rc=$?; echo rc=$rc ms=$(( ($(date +%s%N) - t0) / 1000000 ))");
+    EXPECT_THAT(r.out, HasSubstr("rc=143 "));
+    EXPECT_LT(std::stol(r.out.substr(r.out.find("ms=") + 3)), 1000);
+    EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out));
+}
+
 TEST(Hostile, ALimitsKeyRaisesOrLowersACapFromTheCommandLine) {
     Sandbox s;
     const auto img = s.work / "a.png";
