@@ -495,11 +495,11 @@ TEST(Hostile, ModelLoadersStopOnAnInterrupt) {
 TEST(Hostile, ObjLoadingStopsPromptlyMidParse) {
     Sandbox s;
     std::string obj;
-    obj.reserve(120u << 20);
-    for (int i = 0; i < 3000000; ++i)
+    obj.reserve(124u << 20); // 2 million triangles: seconds to load
+    for (int i = 0; i < 2000000; ++i)
         obj += "v 0.123456 1.234567 2.345678\nvn 0 0 1\nf -1//-1 -1//-1 -1//-1\n";
     const auto f = s.put("big.obj", obj);
-    obj.clear();
+    std::string().swap(obj);
     te::InterruptScope scope;
     std::thread signaller([] {
         std::this_thread::sleep_for(std::chrono::milliseconds(300));

@@ -13,7 +13,7 @@
 //   if (std::string why = te::readImageFile("view.jpg", cv::IMREAD_COLOR, img); !why.empty())
 //       throw te::Error("cannot read image 'view.jpg': " + why);
 //
-// The cap is te::limits().imagePixels (THIRDEYE_MAX_IMAGE_PIXELS, InputFile.hpp).
+// The cap is te::limits().imagePixels (the key limits.imagepixels, InputFile.hpp).
 #pragma once
 
 #include <cstdint>
