@@ -298,25 +298,39 @@ TEST(Hostile, ObjFaceOfManyCornersIsRefusedAtOnce) {
 
 // Faces within the bound are triangulated in linear time: 20 000 faces of
 // 255 corners (5 million corners) spent 7.2 s in tinyobjloader's ear
-// clipping (1.9 s now in all), and a 512 MiB file of them minutes.
+// clipping (1.9 s now in all), and a 512 MiB file of them minutes. Timed
+// against the same triangles given as triangles, so that a busy machine
+// slows both: linear, the polygons take 0.4 times as long (a shorter file);
+// with tinyobjloader's ear clipping they took 2.3 times as long.
 TEST(Hostile, ObjFacesAreTriangulatedInLinearTime) {
     Sandbox s;
-    const int n = 255, faces = 20000;
-    std::string obj;
+    const int n = 255, faces = 10000;
+    std::string circle;
     for (int i = 0; i < n; ++i)
-        obj += "v " + std::to_string(std::cos(2 * M_PI * i / n)) + " " +
-               std::to_string(std::sin(2 * M_PI * i / n)) + " 0\n";
-    std::string face = "f";
+        circle += "v " + std::to_string(std::cos(2 * M_PI * i / n)) + " " +
+                  std::to_string(std::sin(2 * M_PI * i / n)) + " 0\n";
+    std::string face = "f", fan;
     for (int i = 1; i <= n; ++i)
         face += " " + std::to_string(i);
     face += "\n";
-    for (int k = 0; k < faces; ++k)
-        obj += face;
-    const auto f = s.put("many-faces.obj", obj);
-    const auto t0 = std::chrono::steady_clock::now();
-    const te::ModelData m = te::ModelData::loadObj(f);
-    EXPECT_LT(seconds(t0), 4.0);
-    EXPECT_EQ(m.triangleCount(), static_cast<std::size_t>(faces) * (n - 2));
+    for (int i = 2; i < n; ++i)
+        fan += "f 1 " + std::to_string(i) + " " + std::to_string(i + 1) + "\n";
+    std::string polygons = circle, triangles = circle;
+    for (int k = 0; k < faces; ++k) {
+        polygons += face;
+        triangles += fan;
+    }
+    const auto p = s.put("polygons.obj", polygons);
+    const auto t = s.put("triangles.obj", triangles);
+    auto t0 = std::chrono::steady_clock::now();
+    const std::size_t fromTriangles = te::ModelData::loadObj(t).triangleCount();
+    const double triangleSeconds = seconds(t0);
+    t0 = std::chrono::steady_clock::now();
+    const std::size_t fromPolygons = te::ModelData::loadObj(p).triangleCount();
+    const double polygonSeconds = seconds(t0);
+    EXPECT_EQ(fromPolygons, static_cast<std::size_t>(faces) * (n - 2));
+    EXPECT_EQ(fromTriangles, fromPolygons);
+    EXPECT_LT(polygonSeconds, triangleSeconds);
 
     // A convex pentagon is a fan from its first corner; a quad is split along
     // its shorter diagonal (here 2-4, so the triangles are 1 2 4 and 2 3 4).
