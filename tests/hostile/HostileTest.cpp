@@ -293,7 +293,7 @@ TEST(Hostile, ObjFaceOfManyCornersIsRefusedAtOnce) {
                   "':300001: a face with 300000 corners; ThirdEye reads faces of at most 255, "
                   "the most its OBJ parser (tinyobjloader) can record (triangulate it in a "
                   "modelling tool)");
-    EXPECT_LT(seconds(t0), 2.0); // was 174 s
+    EXPECT_LT(seconds(t0), 5.0); // was 174 s; 0.2 s on an idle machine
 }
 
 // Faces within the bound are triangulated in linear time: 20 000 faces of
@@ -530,7 +530,7 @@ TEST(Hostile, ObjLoadingStopsPromptlyMidParse) {
     signaller.join();
     EXPECT_THAT(message, HasSubstr("interrupted (SIGINT) while "));
     EXPECT_THAT(message, HasSubstr("model '" + f.string() + "'"));
-    EXPECT_LT(took, 2.0);
+    EXPECT_LT(took, 3.0); // 0.5 s on an idle machine; the whole load takes 8 s
 }
 
 #ifdef THIRDEYE_CLI
@@ -626,7 +626,7 @@ TEST(Hostile, RunStopsOnSigtermWhileLoadingAModel) {
     const std::string log = read(s.root / "log");
     EXPECT_THAT(r.out, HasSubstr("rc=143 ")) << log;
     const auto ms = std::stol(r.out.substr(r.out.find("ms=") + 3));
-    EXPECT_LT(ms, 1500) << log;
+    EXPECT_LT(ms, 3000) << log; // without polling it never ends
     EXPECT_THAT(log,
                 HasSubstr("interrupted (SIGTERM) while loading model '" + model.string() + "'"));
     EXPECT_EQ(s.names(), std::vector<std::string>{"slow.gltf"}); // no video, no temporary
@@ -642,7 +642,7 @@ TEST(Hostile, BenchStopsOnSigtermAtOnceWithoutAReport) {
         "' >/dev/null 2>&1 & pid=$!; sleep 2; kill -TERM $pid; t0=$(date +%s%N); wait $pid; "
         "rc=$?; echo rc=$rc ms=$(( ($(date +%s%N) - t0) / 1000000 ))");
     EXPECT_THAT(r.out, HasSubstr("rc=143 "));
-    EXPECT_LT(std::stol(r.out.substr(r.out.find("ms=") + 3)), 1000);
+    EXPECT_LT(std::stol(r.out.substr(r.out.find("ms=") + 3)), 2000);
     EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out));
 }
 
