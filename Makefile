@@ -9,7 +9,7 @@ WERROR ?=
 PREFIX ?= $(CURDIR)/install
 THIRDEYE := $(BUILD)/apps/thirdeye/thirdeye
 
-.PHONY: all deps configure build test demo install asan fuzz format format-check docs clean
+.PHONY: all deps configure build test demo install asan fuzz format format-check docs api-docs clean
 
 all: build
 
@@ -38,8 +38,13 @@ fuzz: deps
 	@cmake --preset fuzz >/dev/null && cmake --build build/fuzz -j $(JOBS) --target fuzzers
 	@scripts/run-fuzzers build/fuzz $(or $(FUZZ_SECONDS),60)
 
-docs: build
+docs: build api-docs
 	@$(THIRDEYE) config --markdown > docs/configuration.md && echo "wrote docs/configuration.md"
+
+# The API reference (Doxygen, docs/Doxyfile): build/docs/api/html/index.html.
+# Fails on any undocumented public name of the modules docs/Doxyfile lists.
+api-docs:
+	@mkdir -p build/docs/api && doxygen docs/Doxyfile && echo "wrote build/docs/api/html/index.html"
 
 format:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

@@ -34,7 +34,7 @@ const CLI::Validator kPositiveMm(
 
 struct CalibrateArgs {
     std::vector<std::string> images;
-    std::string output, video, coverageImage;
+    std::string output, video, coverageImage, report;
     int camera = -1;
     std::string pattern = "chessboard";
     std::string size;  // default by pattern
@@ -121,6 +121,9 @@ Command addCalibrateCommand(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--coverage-image", a->coverageImage,
                     "Coverage picture to write (default: <output>.coverage.png)");
+    cmd->add_option("--report", a->report,
+                    "JSON report to write (default: <output>.report.json; fields in "
+                    "docs/calibration.md)");
     cmd->add_flag("--fix-aspect", a->fixAspect, "Fit fy only, fx = fy (CALIB_FIX_ASPECT_RATIO)");
     cmd->add_flag("--zero-tangent", a->zeroTangent,
                   "No tangential distortion (CALIB_ZERO_TANGENT_DIST)");
@@ -133,52 +136,54 @@ Command addCalibrateCommand(CLI::App& app) {
                   "on views without a board)");
     cmd->add_flag("-v,--verbose", a->verbose, "Also log every rejected video frame");
 
-    return {
-        cmd, [a]() -> int {
-            if (a->verbose)
-                setLogLevel(LogLevel::Debug);
-            CalibrationJob job;
-            job.input.images = a->images;
-            job.input.video = a->video;
-            job.input.camera = a->camera;
-            job.input.frameStep = a->every;
-            job.input.maxViews = a->maxViews;
-            job.input.duration = a->duration;
-            job.output = a->output;
-            job.coverageImage = a->coverageImage;
-            CalibratorOptions& o = job.calibrator;
-            const bool charuco = a->pattern == "charuco";
-            o.pattern.type = charuco ? PatternType::Charuco : PatternType::Chessboard;
-            if (a->size == "auto" && charuco)
-                throw Error("--size auto finds a chessboard's size only; give a ChArUco "
-                            "board's squares, e.g. --size 5x7");
-            o.pattern.size =
-                a->size == "auto"
-                    ? cv::Size(0, 0) // found from the views (Calibrator.hpp)
-                    : parseSize(a->size.empty() ? (charuco ? "5x7" : "9x6") : a->size, "--size");
-            o.pattern.squareSize = (a->square > 0 ? a->square : charuco ? 40.0 : 25.0) / 1000.0;
-            if (a->square < 0)
-                throw Error("--square must be > 0 (mm)");
-            o.pattern.markerSize = a->marker / 1000.0;
-            o.pattern.dictionary = a->dictionary;
-            o.maxEdgeWidth = a->maxEdgeWidth;
-            o.minCorners = a->minCorners;
-            o.minViews = a->minViews;
-            o.outlierFactor = a->outlierFactor;
-            o.outlierMinError = a->outlierMinError;
-            o.minMotion = a->minMotion;
-            o.fastCheck = !a->thorough;
-            o.coverageGrid = parseSize(a->coverageGrid, "--coverage-grid");
-            o.flags = (a->fixAspect ? cv::CALIB_FIX_ASPECT_RATIO : 0) |
-                      (a->zeroTangent ? cv::CALIB_ZERO_TANGENT_DIST : 0) |
-                      (a->fixK3 ? cv::CALIB_FIX_K3 : 0) |
-                      (a->rational ? cv::CALIB_RATIONAL_MODEL : 0) |
-                      (a->fixPrincipalPoint ? cv::CALIB_FIX_PRINCIPAL_POINT : 0);
-            const CalibrationResult r = runCalibration(job);
-            std::cout << "wrote " << job.output.string() << " (RMS " << r.rms << " px, "
-                      << r.usedViews << " views) and " << coverageImagePath(job).string() << '\n';
-            return 0;
-        }};
+    return {cmd, [a]() -> int {
+                if (a->verbose)
+                    setLogLevel(LogLevel::Debug);
+                CalibrationJob job;
+                job.input.images = a->images;
+                job.input.video = a->video;
+                job.input.camera = a->camera;
+                job.input.frameStep = a->every;
+                job.input.maxViews = a->maxViews;
+                job.input.duration = a->duration;
+                job.output = a->output;
+                job.coverageImage = a->coverageImage;
+                job.report = a->report;
+                CalibratorOptions& o = job.calibrator;
+                const bool charuco = a->pattern == "charuco";
+                o.pattern.type = charuco ? PatternType::Charuco : PatternType::Chessboard;
+                if (a->size == "auto" && charuco)
+                    throw Error("--size auto finds a chessboard's size only; give a ChArUco "
+                                "board's squares, e.g. --size 5x7");
+                o.pattern.size =
+                    a->size == "auto"
+                        ? cv::Size(0, 0) // found from the views (Calibrator.hpp)
+                        : parseSize(a->size.empty() ? (charuco ? "5x7" : "9x6") : a->size,
+                                    "--size");
+                o.pattern.squareSize = (a->square > 0 ? a->square : charuco ? 40.0 : 25.0) / 1000.0;
+                if (a->square < 0)
+                    throw Error("--square must be > 0 (mm)");
+                o.pattern.markerSize = a->marker / 1000.0;
+                o.pattern.dictionary = a->dictionary;
+                o.maxEdgeWidth = a->maxEdgeWidth;
+                o.minCorners = a->minCorners;
+                o.minViews = a->minViews;
+                o.outlierFactor = a->outlierFactor;
+                o.outlierMinError = a->outlierMinError;
+                o.minMotion = a->minMotion;
+                o.fastCheck = !a->thorough;
+                o.coverageGrid = parseSize(a->coverageGrid, "--coverage-grid");
+                o.flags = (a->fixAspect ? cv::CALIB_FIX_ASPECT_RATIO : 0) |
+                          (a->zeroTangent ? cv::CALIB_ZERO_TANGENT_DIST : 0) |
+                          (a->fixK3 ? cv::CALIB_FIX_K3 : 0) |
+                          (a->rational ? cv::CALIB_RATIONAL_MODEL : 0) |
+                          (a->fixPrincipalPoint ? cv::CALIB_FIX_PRINCIPAL_POINT : 0);
+                const CalibrationResult r = runCalibration(job);
+                std::cout << "wrote " << job.output.string() << " (RMS " << r.rms << " px, "
+                          << r.usedViews << " views), " << coverageImagePath(job).string()
+                          << " and " << reportPath(job).string() << '\n';
+                return 0;
+            }};
 }
 
 } // namespace te::cli

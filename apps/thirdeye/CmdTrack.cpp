@@ -39,6 +39,7 @@
 #include <thirdeye/core/Log.hpp>
 #include <thirdeye/core/Stats.hpp>
 #include <thirdeye/input/InputOptions.hpp>
+#include <thirdeye/tracking/DictionaryProbe.hpp>
 #include <thirdeye/tracking/Tracker.hpp>
 #include <unistd.h>
 
@@ -196,7 +197,27 @@ private:
 
 // --summary-json: what the stderr summary says, for scripts. The field names
 // are documented in docs/tracking.md and kept stable.
+// Frames without markers the dictionary probe reads for the hint (it
+// searches nine times per frame): enough to see a marker several times.
+constexpr int kProbeFrames = 30;
+
+// What the stderr summary adds after "markers in 0 frames" for the aruco
+// backend: the dictionaries the candidates decode in, and what to set.
+std::string noMarkerHint(const DictionaryProbe& probe, bool automatic) {
+    const std::vector<DictionaryVote> votes = probe.votes();
+    const std::string probed = std::to_string(probe.framesProbed()) + " frames probed";
+    if (votes.empty())
+        return "no candidate decodes in any ArUco dictionary (" + probed +
+               "): no markers in view, too small, or too blurred?";
+    if (automatic)
+        return "tracker.aruco.dictionary = auto chose none: " + probe.hint() + " (" + probed +
+               "; auto needs two ids, or one id in three frames, of one dictionary)";
+    return probe.hint() + ": set tracker.aruco.dictionary = " + votes.front().dictionary +
+           " or auto";
+}
+
 void writeSummaryJson(const std::string& path, const std::string& source, const char* backend,
+                      const std::string& markerSet, const DictionaryProbe* probe,
                       std::int64_t frames, std::int64_t withMarkers,
                       std::optional<std::int64_t> boardFound,
                       const std::map<int, std::int64_t>& seen, const Stats& stats,
@@ -214,9 +235,18 @@ void writeSummaryJson(const std::string& path, const std::string& source, const 
                           {"medianMs", s.median},
                           {"p95Ms", s.p95},
                           {"meanMs", s.mean}});
+    nlohmann::json candidates = nlohmann::json::array();
+    if (probe)
+        for (const DictionaryVote& v : probe->votes())
+            candidates.push_back({{"dictionary", v.dictionary},
+                                  {"frames", v.frames},
+                                  {"decodes", v.decodes},
+                                  {"ids", v.ids}});
     nlohmann::json j = {
         {"source", source},
         {"backend", backend},
+        {"markerSet", markerSet},
+        {"dictionaryCandidates", candidates},
         {"frames", frames},
         {"framesWithMarkers", withMarkers},
         {"framesWithBoard", boardFound ? nlohmann::json(*boardFound) : nlohmann::json()},
@@ -291,6 +321,12 @@ int runTrack(const TrackArgs& a) {
         std::cerr << line << (done ? "\r\033[K" : "") << std::flush;
     };
 
+    // For the hint when nothing is found (aruco only; the probe runs on
+    // frames without markers, and only while no frame had any).
+    std::optional<DictionaryProbe> probe;
+    if (trOpt.backend == "aruco")
+        probe.emplace(trOpt);
+
     g_stop = false;
     auto previous = std::signal(SIGINT, onSignal);
     auto previousTerm = std::signal(SIGTERM, onSignal); // as `run`: stop, write what was tracked
@@ -313,6 +349,8 @@ int runTrack(const TrackArgs& a) {
         stats.add(poseStage, r.poseMs);
         ++frames;
         withMarkers += r.markers.empty() ? 0 : 1;
+        if (probe && withMarkers == 0 && probe->framesProbed() < kProbeFrames)
+            probe->add(frame);
         boardFound += r.board.found ? 1 : 0;
         for (const auto& m : r.markers) {
             bool dup = false;
@@ -334,8 +372,15 @@ int runTrack(const TrackArgs& a) {
         logError("thirdeye track: the source stopped: " + source->error());
     out.commit();
 
+    // The marker set ids are in: the chosen one for tracker.aruco.dictionary = auto.
+    const std::string markerSet =
+        tracker ? tracker->markerSet()
+                : (trOpt.backend == "aruco" ? trOpt.aruco.dictionary : trOpt.apriltag.family);
+    const bool automatic = trOpt.backend == "aruco" && trOpt.aruco.dictionary == "auto";
+    const DictionaryProbe* hintProbe = probe && withMarkers == 0 && frames > 0 ? &*probe : nullptr;
     if (!a.summaryJson.empty())
-        writeSummaryJson(a.summaryJson, info.name, trOpt.backend.c_str(), frames, withMarkers,
+        writeSummaryJson(a.summaryJson, info.name, trOpt.backend.c_str(), markerSet, hintProbe,
+                         frames, withMarkers,
                          trOpt.board.type != BoardType::None ? std::optional(boardFound)
                                                              : std::nullopt,
                          seen, stats, a.output);
@@ -345,9 +390,15 @@ int runTrack(const TrackArgs& a) {
     // Summary.
     std::ostream& e = std::cerr;
     e << "thirdeye track: " << frames << " frames from " << info.name << ", backend "
-      << trOpt.backend << "; markers in " << withMarkers << " frames";
+      << trOpt.backend;
+    if (automatic)
+        e << " (tracker.aruco.dictionary = auto: " << (markerSet == "auto" ? "none" : markerSet)
+          << ")";
+    e << "; markers in " << withMarkers << " frames";
     if (trOpt.board.type != BoardType::None)
         e << ", board pose in " << boardFound << " frames";
+    if (hintProbe)
+        e << "; " << noMarkerHint(*hintProbe, automatic);
     e << "\n";
     if (frames > 0) {
         e << "detection rate per id (frames with the id / frames):\n";

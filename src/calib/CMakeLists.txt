@@ -10,4 +10,4 @@ te_add_module(calib
     CalibrationJob.cpp    # what `thirdeye calibrate` runs
   PUBLIC_LIBS thirdeye::core thirdeye::markers opencv_core opencv_aruco
   PRIVATE_LIBS opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d
-               PkgConfig::cairo PkgConfig::apriltag)
+               PkgConfig::cairo PkgConfig::apriltag nlohmann_json::nlohmann_json)

@@ -1,6 +1,8 @@
 #include "OutputFolder.hpp"
 
 #include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <system_error>
@@ -139,6 +141,74 @@ std::filesystem::path coverageImagePath(const CalibrationJob& job) {
     return p;
 }
 
+std::filesystem::path reportPath(const CalibrationJob& job) {
+    if (!job.report.empty())
+        return job.report;
+    std::filesystem::path p = job.output;
+    p.replace_extension();
+    p += ".report.json";
+    return p;
+}
+
+std::string calibrationReportJson(const CalibrationResult& r, const CalibrationJob& job) {
+    using nlohmann::json;
+    // -1 in the structs means "not measured": null here.
+    const auto orNull = [](double v) { return v < 0 ? json(nullptr) : json(v); };
+    json views = json::array();
+    std::map<std::string, int> rejected; // status name -> views
+    for (const ViewReport& v : r.views) {
+        json j = {
+            {"name", v.name},          {"used", v.used()},     {"status", toString(v.status)},
+            {"reason", v.reason},      {"corners", v.corners}, {"edgeWidth", orNull(v.edgeWidth)},
+            {"error", orNull(v.error)}};
+        if (v.status == ViewReport::Status::LargerGrid)
+            j["largerGrid"] = {v.largerGrid.width, v.largerGrid.height};
+        views.push_back(std::move(j));
+        if (!v.used())
+            ++rejected[toString(v.status)];
+    }
+    const CalibrationPattern& p = r.pattern;
+    json pattern = {{"type", toString(p.type)},
+                    {"size", {p.size.width, p.size.height}},
+                    {"squareSize", p.squareSize}};
+    if (p.type == PatternType::Charuco) {
+        pattern["markerSize"] = p.markerSize;
+        pattern["dictionary"] = p.dictionary;
+    }
+    std::vector<double> distortion;
+    for (int i = 0; i < static_cast<int>(r.camera.distortion.total()); ++i)
+        distortion.push_back(r.camera.distortion.at<double>(i));
+    const CoverageReport& c = r.coverage;
+    const json j = {{"version", 1},
+                    {"cameraFile", job.output.string()},
+                    {"coverageImage", coverageImagePath(job).string()},
+                    {"calibrationTime", r.calibrationTime},
+                    {"pattern", pattern},
+                    {"imageSize", {r.camera.imageSize.width, r.camera.imageSize.height}},
+                    {"viewsOffered", r.views.size()},
+                    {"viewsUsed", r.usedViews},
+                    {"viewsRejected", static_cast<int>(r.views.size()) - r.usedViews},
+                    {"rejectedBy", rejected},
+                    {"rms", r.rms},
+                    {"fits", r.fits},
+                    {"flags", r.flags},
+                    {"intrinsics",
+                     {{"fx", r.camera.fx()},
+                      {"fy", r.camera.fy()},
+                      {"cx", r.camera.cx()},
+                      {"cy", r.camera.cy()},
+                      {"distortion", distortion}}},
+                    {"coverage",
+                     {{"fraction", c.fraction()},
+                      {"cellsHit", c.cellsHit()},
+                      {"grid", {c.grid().width, c.grid().height}},
+                      {"emptyRegions", c.emptyRegions()},
+                      {"sparseRegions", c.sparseRegions()},
+                      {"advice", c.advice()}}},
+                    {"views", views}};
+    return j.dump(2) + "\n";
+}
+
 CalibrationResult runCalibration(const CalibrationJob& job) {
     if (job.output.empty())
         throw Error("no output file given; name the camera file with -o camera.yml");
@@ -146,6 +216,7 @@ CalibrationResult runCalibration(const CalibrationJob& job) {
     requireOutputFolder(job.output, "output");
     const std::filesystem::path coveragePath = coverageImagePath(job);
     requireOutputFolder(coveragePath, "coverage image");
+    requireOutputFolder(reportPath(job), "report");
 
     const int sources = (!job.input.images.empty() ? 1 : 0) + (!job.input.video.empty() ? 1 : 0) +
                         (job.input.camera >= 0 ? 1 : 0);
@@ -201,6 +272,7 @@ CalibrationResult runCalibration(const CalibrationJob& job) {
     if (!cv::imencode(".png", result.coverage.render(), png))
         throw Error("coverage image '" + coveragePath.string() + "': PNG encoding failed");
     out.add(coveragePath, std::string(png.begin(), png.end()));
+    out.add(reportPath(job), calibrationReportJson(result, job));
     out.commit();
     return result;
 }

@@ -11,6 +11,7 @@
 #include <thirdeye/markers/Board.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
 #include <thirdeye/tracking/DetectorRegistry.hpp>
+#include <thirdeye/tracking/DictionaryProbe.hpp>
 
 namespace te {
 
@@ -144,6 +145,10 @@ bool refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& c, double rang
     for (int k = 0; k < 4; ++k)
         c[static_cast<std::size_t>(k)] = out[static_cast<std::size_t>(k)];
     return true;
+}
+
+int arucoBorderBits(double bw, int n) {
+    return std::max(1, static_cast<int>(std::lround(bw * n / (1.0 - 2.0 * bw))));
 }
 
 double arucoErrorCorrectionRate(const ArucoOptions& o) {
@@ -431,6 +436,61 @@ void ArucoBackend::checkBoard(const BoardDefinition& board) const {
                     "): the tracker detects one dictionary; set both to the same name");
 }
 
+AutoArucoBackend::AutoArucoBackend(const TrackerOptions& options)
+    : m_options(options), m_probe(std::make_unique<DictionaryProbe>(options)) {}
+
+AutoArucoBackend::~AutoArucoBackend() = default;
+
+void AutoArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f offset,
+                              std::vector<Detection>& out) {
+    if (!m_chosen) {
+        // Before a choice there are no markers, so no fast-path regions:
+        // every call is a whole frame.
+        const int call = m_calls++;
+        if (call >= kEveryFrame && (call - kEveryFrame) % kThenEvery != 0)
+            return;
+        m_probe->add(gray);
+        const std::optional<DictionaryVote> v = m_probe->decision();
+        if (!v)
+            return;
+        ArucoOptions a = m_options.aruco;
+        a.dictionary = v->dictionary;
+        a.borderBits =
+            arucoBorderBits(m_options.borderWidth, arucoDictionary(v->dictionary)->markerSize);
+        m_chosen = std::make_unique<ArucoBackend>(a);
+        m_chosen->setCamera(m_K, m_D);
+        std::string ids;
+        for (int id : v->ids)
+            ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+        logInfo("tracker: tracker.aruco.dictionary = auto chose " + v->dictionary + " (ids " + ids +
+                " in " + std::to_string(v->frames) + " of " +
+                std::to_string(m_probe->framesProbed()) + " probed frames)");
+        m_probe.reset();
+    }
+    m_chosen->detect(gray, minSidePx, offset, out);
+}
+
+int AutoArucoBackend::idCount() const {
+    return m_chosen ? m_chosen->idCount() : 1024;
+}
+
+std::string AutoArucoBackend::markerSet() const {
+    return m_chosen ? m_chosen->markerSet() : "auto";
+}
+
+void AutoArucoBackend::checkBoard(const BoardDefinition& board) const {
+    throw Error("tracker.aruco.dictionary = auto cannot be used with tracker.board: the board "
+                "fixes the dictionary; set tracker.aruco.dictionary = " +
+                board.dictionary);
+}
+
+void AutoArucoBackend::setCamera(const cv::Matx33d& K, const cv::Mat& distortion) {
+    m_K = K;
+    m_D = distortion.clone();
+    if (m_chosen)
+        m_chosen->setCamera(K, distortion);
+}
+
 namespace {
 
 // Data bits along one side of a dictionary's markers (4 for DICT_4X4_50, ...).
@@ -445,7 +505,12 @@ int markerBits(const std::string& dictionary) {
 void describeAruco(Binder& tracker, TrackerOptions& o) {
     ArucoOptions& a = o.aruco;
     auto ar = tracker.group("aruco", "OpenCV ArUco backend (cv::aruco::DetectorParameters)");
-    ar.field("dictionary", &a.dictionary, "Marker dictionary").oneOf(arucoDictionaryNames());
+    std::vector<std::string> dictionaries = arucoDictionaryNames();
+    dictionaries.push_back("auto");
+    ar.field("dictionary", &a.dictionary,
+             "Marker dictionary; auto: probe the first frames in every family and keep the one "
+             "whose markers decode (two ids, or one id in three frames; docs/tracking.md)")
+        .oneOf(dictionaries);
     ar.field("cornerrefinement", &a.cornerRefinement,
              "Corner refinement: edges (ThirdEye: border edge lines at full resolution), subpix "
              "(cornerSubPix), contour, apriltag (OpenCV's; with fast = true only edges and "
@@ -507,9 +572,9 @@ void describeAruco(Binder& tracker, TrackerOptions& o) {
                     ") must be >= tracker.aruco.adaptivethreshwinsizemin (" +
                     std::to_string(a.adaptiveThreshWinSizeMin) + ")");
     // borderwidth = b / (n + 2b) for b border bits around n data bits.
-    const int n = markerBits(a.dictionary);
-    const double bw = o.borderWidth;
-    a.borderBits = std::max(1, static_cast<int>(std::lround(bw * n / (1.0 - 2.0 * bw))));
+    // (auto: set when the dictionary is chosen)
+    if (a.dictionary != "auto")
+        a.borderBits = arucoBorderBits(o.borderWidth, markerBits(a.dictionary));
     if (o.backend == "aruco" && o.threshold >= 0)
         logWarning("tracker.threshold = " + std::to_string(o.threshold) +
                    " has no effect: ARToolKitPlus's fixed threshold has no counterpart in the "
@@ -523,6 +588,8 @@ DetectorBackend arucoDetectorBackend() {
     return {.name = "aruco",
             .describe = describeAruco,
             .create = [](const TrackerOptions& o) -> std::unique_ptr<MarkerDetector> {
+                if (o.aruco.dictionary == "auto")
+                    return std::make_unique<AutoArucoBackend>(o);
                 return std::make_unique<ArucoBackend>(o.aruco);
             }};
 }

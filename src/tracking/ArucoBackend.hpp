@@ -8,6 +8,8 @@
 
 namespace te {
 
+class DictionaryProbe;
+
 /// The camera for fitting edges where they are straight: `gray`'s pixel
 /// (x, y) is the frame's (x, y) + offset.
 struct EdgeCamera {
@@ -24,6 +26,10 @@ struct EdgeCamera {
 /// corners when the fit is not possible or implausible. `scratch` is reused.
 bool refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& corners, double range,
                    const EdgeCamera* camera, std::vector<cv::Point2f>& scratch);
+
+/// Border bits for tracker.borderwidth = b / (n + 2b) around `dataBits` = n
+/// data bits per side (at least 1).
+int arucoBorderBits(double borderWidth, int dataBits);
 
 /// errorCorrectionRate, or the dictionary's safe default when it is -1.
 double arucoErrorCorrectionRate(const ArucoOptions& options);
@@ -71,6 +77,33 @@ public:
     /// Markers the second look (ArucoOptions::secondLook) added in the last
     /// detect() call: for tests and the benchmarks.
     int secondLookFound() const { return m_secondLookFound; }
+};
+
+/// tracker.aruco.dictionary = auto: probes the frames (DictionaryProbe.hpp)
+/// and reports nothing until the probe decides; from then on it is the
+/// ArucoBackend of the chosen dictionary. Probes every frame of the first
+/// kEveryFrame, then every kThenEvery-th (the probe searches nine times).
+class AutoArucoBackend final : public MarkerDetector {
+public:
+    static constexpr int kEveryFrame = 30, kThenEvery = 10;
+    explicit AutoArucoBackend(const TrackerOptions& options);
+    ~AutoArucoBackend() override;
+    void detect(const cv::Mat& gray, double minSidePx, cv::Point2f offset,
+                std::vector<Detection>& out) override;
+    /// Before the choice: DICT_ARUCO_ORIGINAL's 1024, the most of any family.
+    int idCount() const override;
+    /// The chosen dictionary, "auto" before.
+    std::string markerSet() const override;
+    void checkBoard(const BoardDefinition& board) const override;
+    void setCamera(const cv::Matx33d& K, const cv::Mat& distortion) override;
+
+private:
+    TrackerOptions m_options;
+    std::unique_ptr<DictionaryProbe> m_probe;
+    std::unique_ptr<ArucoBackend> m_chosen;
+    int m_calls = 0;
+    cv::Matx33d m_K = cv::Matx33d::eye();
+    cv::Mat m_D;
 };
 
 } // namespace te

@@ -16,7 +16,7 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/DetectorBackends.inc CONTENT "
 
 te_add_module(tracking
   SOURCES Pose.cpp PoseFilter.cpp TrackerOptions.cpp DetectorRegistry.cpp
-          MarkerTracker.cpp VideoSearch.cpp BoardEstimation.cpp ${_te_backend_sources}
+          MarkerTracker.cpp VideoSearch.cpp BoardEstimation.cpp DictionaryProbe.cpp ${_te_backend_sources}
   PUBLIC_LIBS thirdeye::core thirdeye::markers thirdeye::input thirdeye::config
               opencv_aruco opencv_calib3d opencv_imgproc glm::glm
   PRIVATE_LIBS PkgConfig::apriltag)

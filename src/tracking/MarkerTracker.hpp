@@ -24,6 +24,7 @@ public:
     const TrackingResult& lastResult() const override { return m_result; }
     const CameraModel& camera() const override { return m_camera; }
     glm::mat4 projectionMatrix() const override;
+    std::string markerSet() const override { return m_detector->markerSet(); }
     void reset() override;
 
 private:

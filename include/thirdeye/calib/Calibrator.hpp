@@ -56,15 +56,16 @@ struct EnumNames<PatternType> {
                                                       {PatternType::Charuco, "charuco"}};
 };
 
+/// The printed calibration pattern.
 struct CalibrationPattern {
-    PatternType type = PatternType::Chessboard;
+    PatternType type = PatternType::Chessboard; ///< chessboard or ChArUco board
     /// Chessboard: inner corners (columns x rows; the thesis's 9x6 is a board
     /// of 10x7 squares; 0x0: found from the views). ChArUco: squares
     /// (columns x rows), as in Board.hpp.
     cv::Size size{9, 6};
-    double squareSize = 0.025; // m, side of one square (sets the units of the poses only)
-    double markerSize = 0.02;  // m, ChArUco marker side
-    std::string dictionary = "DICT_6X6_250"; // ChArUco markers
+    double squareSize = 0.025; ///< m, side of one square (sets the units of the poses only)
+    double markerSize = 0.02;  ///< m, ChArUco marker side
+    std::string dictionary = "DICT_6X6_250"; ///< ChArUco markers
 
     /// "chessboard 9x6 inner corners, square 25.0 mm".
     std::string describe() const;
@@ -72,13 +73,14 @@ struct CalibrationPattern {
     int cornerCount() const;
 };
 
+/// How views are checked and the camera fitted (see the top of this file).
 struct CalibratorOptions {
-    CalibrationPattern pattern;
-    double maxEdgeWidth = 4.0;    // px; blurrier views are rejected; 0 disables the check
-    int minCorners = 8;           // ChArUco: fewer corners and the view is rejected
-    int minViews = 3;             // fewer accepted views is an error
-    double outlierFactor = 2.0;   // drop views with error > factor x median; 0 disables
-    double outlierMinError = 0.5; // px; views below this error are never dropped
+    CalibrationPattern pattern;   ///< what to look for in the views
+    double maxEdgeWidth = 4.0;    ///< px; blurrier views are rejected; 0 disables the check
+    int minCorners = 8;           ///< ChArUco: fewer corners and the view is rejected
+    int minViews = 3;             ///< fewer accepted views is an error
+    double outlierFactor = 2.0;   ///< drop views with error > factor x median; 0 disables
+    double outlierMinError = 0.5; ///< px; views below this error are never dropped
     /// Fraction of the image diagonal that the corners must move (mean) from
     /// every accepted view; 0 accepts near-duplicates (right for photos,
     /// CalibrationJob uses 0.02 for video and camera frames).
@@ -87,11 +89,13 @@ struct CalibratorOptions {
     /// in views without a board (7-11 s for a 640x480 frame of noise without
     /// it, 0.1 s with it); off searches every view thoroughly.
     bool fastCheck = true;
-    int flags = 0; // cv::CALIB_* flags for cv::calibrateCamera
-    cv::Size coverageGrid{12, 9};
+    int flags = 0;                ///< cv::CALIB_* flags for cv::calibrateCamera
+    cv::Size coverageGrid{12, 9}; ///< cells (columns x rows) of the coverage measure
 };
 
+/// What became of one view offered to the Calibrator.
 struct ViewReport {
+    /// Accepted, or the check that rejected it (see the top of this file).
     enum class Status {
         Accepted,
         Unreadable,
@@ -102,13 +106,14 @@ struct ViewReport {
         Outlier,
         LargerGrid
     };
-    std::string name;
-    Status status = Status::NotFound;
-    std::string reason;    // why it was rejected (empty when accepted)
-    int corners = 0;       // corners found
-    double edgeWidth = -1; // px, -1 when not measured
-    double error = -1;   // px RMS reprojection error in the final fit (or the fit that dropped it)
-    cv::Size largerGrid; // LargerGrid: the inner corners the pattern seems to have
+    std::string name;                 ///< as given to addView() (file name, "frame 12")
+    Status status = Status::NotFound; ///< accepted or why not
+    std::string reason;               ///< why it was rejected (empty when accepted)
+    int corners = 0;                  ///< corners found
+    double edgeWidth = -1;            ///< px, -1 when not measured
+    double error = -1; ///< px RMS reprojection error in the final fit (or the fit that dropped it)
+    cv::Size largerGrid; ///< LargerGrid: the inner corners the pattern seems to have
+    /// The view is part of the fit.
     bool used() const { return status == Status::Accepted; }
 };
 template <>
@@ -125,23 +130,28 @@ struct EnumNames<ViewReport::Status> {
         {ViewReport::Status::LargerGrid, "part of a larger grid"}};
 };
 
+/// A fitted camera and how it was obtained.
 struct CalibrationResult {
-    CameraIntrinsics camera; // K, distortion (1xN), imageSize
-    double rms = 0;          // px, RMS over all corners of the used views
-    int flags = 0;
-    CalibrationPattern pattern;
-    std::vector<ViewReport> views; // every view offered, in order
-    int usedViews = 0;
-    int fits = 0;                // fits run (1 + refits after dropping outliers)
-    CoverageReport coverage;     // of the used views
-    std::string calibrationTime; // local time, ISO 8601
+    CameraIntrinsics camera;       ///< K, distortion (1xN), imageSize
+    double rms = 0;                ///< px, RMS over all corners of the used views
+    int flags = 0;                 ///< the cv::CALIB_* flags used
+    CalibrationPattern pattern;    ///< the pattern of the views (its size found for "auto")
+    std::vector<ViewReport> views; ///< every view offered, in order
+    int usedViews = 0;             ///< views in the final fit
+    int fits = 0;                  ///< fits run (1 + refits after dropping outliers)
+    CoverageReport coverage;       ///< of the used views
+    std::string calibrationTime;   ///< local time, ISO 8601
 };
 
 /// How many rows/columns of squares the checker pattern continues past the
 /// corners found on each side (0: the white margin or anything but the
 /// continued pattern is there, or that side is outside the image).
 struct GridContinuation {
+    ///@{
+    /// Rows or columns of squares beyond that side.
     int left = 0, right = 0, top = 0, bottom = 0;
+    ///@}
+    /// The pattern continues on at least one side.
     bool continues() const { return left + right + top + bottom > 0; }
     /// The inner corners of the whole pattern, for `found` inner corners.
     cv::Size size(cv::Size found) const {
@@ -167,13 +177,14 @@ GridContinuation chessboardContinuation(const cv::Mat& grey, cv::Size size,
 /// does not continue.
 cv::Size detectChessboardSize(const cv::Mat& grey);
 
+/// Collects views, checks each and fits the camera (see the top of this file).
 class Calibrator {
 public:
     /// Throws te::Error for an impossible pattern (sizes, unknown dictionary).
     explicit Calibrator(CalibratorOptions options);
     ~Calibrator();
-    Calibrator(Calibrator&&) noexcept;
-    Calibrator& operator=(Calibrator&&) noexcept;
+    Calibrator(Calibrator&&) noexcept;            ///< moves the views collected
+    Calibrator& operator=(Calibrator&&) noexcept; ///< moves the views collected
 
     /// Looks for the pattern in `image` (8-bit grey, BGR or BGRA). Throws
     /// te::Error when its size differs from the first view's.
@@ -181,12 +192,12 @@ public:
     /// Records a view that could not be read at all.
     const ViewReport& addUnreadable(const std::string& name, const std::string& reason);
 
-    const std::vector<ViewReport>& views() const;
-    int acceptedViews() const;
-    cv::Size imageSize() const;
+    const std::vector<ViewReport>& views() const; ///< every view offered, in order
+    int acceptedViews() const;                    ///< views accepted so far
+    cv::Size imageSize() const;                   ///< the first view's size (0x0 before any)
     /// Coverage of the views accepted so far (live advice).
     CoverageReport coverage() const;
-    const CalibratorOptions& options() const;
+    const CalibratorOptions& options() const; ///< as given to the constructor
 
     /// Fits the camera (see the top of this file). Throws te::Error when the
     /// pattern was never found or fewer than minViews views were accepted,

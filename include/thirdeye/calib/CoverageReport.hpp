@@ -21,25 +21,28 @@
 
 namespace te {
 
+/// Where the corners of the accepted views fall (see the top of this file).
 class CoverageReport {
 public:
+    /// An empty report for images of `imageSize`, measured on `grid` cells.
     explicit CoverageReport(cv::Size imageSize = {}, cv::Size grid = {12, 9});
 
     /// Adds one view's corners (pixels; points outside the image are ignored).
     void addView(const std::vector<cv::Point2f>& corners);
 
-    cv::Size imageSize() const { return m_imageSize; }
-    cv::Size grid() const { return m_grid; }
+    cv::Size imageSize() const { return m_imageSize; } ///< as constructed
+    cv::Size grid() const { return m_grid; }           ///< cells, columns x rows
+    /// Views added.
     int views() const { return static_cast<int>(m_views.size()); }
     /// Corners per cell (grid.height x grid.width).
     const cv::Mat1i& counts() const { return m_counts; }
-    int cellsHit() const;
+    int cellsHit() const; ///< cells holding at least one corner
     /// cellsHit() / cell count, 0..1.
     double fraction() const;
     /// Regions (of a 3x3 split) with no corner at all, and with corners in
     /// fewer than half their cells, named "top-left", "top", ..., "centre".
-    std::vector<std::string> emptyRegions() const;
-    std::vector<std::string> sparseRegions() const;
+    std::vector<std::string> emptyRegions() const;  ///< regions without a corner
+    std::vector<std::string> sparseRegions() const; ///< regions with corners in < half their cells
     /// "corners cover 43 % of the image (47 of 108 cells of a 12x9 grid)".
     std::string summary() const;
     /// "no corners in the top-left and bottom-right — hold the board there
@@ -49,7 +52,7 @@ public:
     cv::Mat render() const;
 
 private:
-    int cellOf(cv::Point2f p) const; // index or -1
+    int cellOf(cv::Point2f p) const; ///< index or -1
     cv::Size m_imageSize;
     cv::Size m_grid;
     cv::Mat1i m_counts;

@@ -148,27 +148,33 @@ struct BindTraits<E> {
 /// field() of the same Schema.
 class FieldSpec {
 public:
+    /// Rules for `spec`; null (reading, writing): every modifier does nothing.
     explicit FieldSpec(ParamSpec* spec) : m_spec(spec) {}
+    /// ParamSpec::range.
     FieldSpec& range(double lo, double hi) {
         if (m_spec)
             m_spec->range(lo, hi);
         return *this;
     }
+    /// ParamSpec::atLeast.
     FieldSpec& atLeast(double lo) {
         if (m_spec)
             m_spec->atLeast(lo);
         return *this;
     }
+    /// ParamSpec::unit.
     FieldSpec& unit(std::string u) {
         if (m_spec)
             m_spec->unit(std::move(u));
         return *this;
     }
+    /// ParamSpec::oneOf.
     FieldSpec& oneOf(std::vector<std::string> values) {
         if (m_spec)
             m_spec->oneOf(std::move(values));
         return *this;
     }
+    /// ParamSpec::validate.
     FieldSpec& validate(std::function<std::optional<std::string>(const Value&)> fn,
                         std::string description) {
         if (m_spec)
@@ -180,22 +186,28 @@ private:
     ParamSpec* m_spec;
 };
 
+/// Declares, reads or writes an options struct's fields through one
+/// describe() function (see the top of this file).
 class Binder {
 public:
+    /// What field() does: add to a Schema, read from or write to a ParameterList.
     enum class Mode { Declare, Read, Write };
 
+    /// A binder that declares every field in `schema` (its default: the field's value).
     static Binder declaring(Schema& schema) {
         return Binder(Mode::Declare, &schema, nullptr, nullptr);
     }
+    /// A binder that reads every field from `pl` (validated, defaults applied).
     static Binder reading(const ParameterList& pl) {
         return Binder(Mode::Read, nullptr, &pl, nullptr);
     }
+    /// A binder that writes every field into `pl`.
     static Binder writing(ParameterList& pl) { return Binder(Mode::Write, nullptr, nullptr, &pl); }
 
-    Mode mode() const { return m_mode; }
-    bool declaring() const { return m_mode == Mode::Declare; }
-    bool reading() const { return m_mode == Mode::Read; }
-    bool writing() const { return m_mode == Mode::Write; }
+    Mode mode() const { return m_mode; }                       ///< what it does
+    bool declaring() const { return m_mode == Mode::Declare; } ///< mode() is Declare
+    bool reading() const { return m_mode == Mode::Read; }      ///< mode() is Read
+    bool writing() const { return m_mode == Mode::Write; }     ///< mode() is Write
 
     /// The dotted path of the keys' parent ("" at the top level).
     const std::string& prefix() const { return m_prefix; }

@@ -38,17 +38,22 @@
 
 namespace te {
 
+/// A tree of configuration values (see the top of this file).
 class ParameterList {
 public:
-    ParameterList();
+    ParameterList(); ///< empty
     /// Loads `file`; throws te::Error (path and OS reason, or file:line:col).
     explicit ParameterList(const std::filesystem::path& file);
+    ///@{
+    /// Copies or moves the tree and the source texts errors quote.
     ParameterList(const ParameterList& other);
     ParameterList& operator=(const ParameterList& other);
     ParameterList(ParameterList&&) noexcept;
     ParameterList& operator=(ParameterList&&) noexcept;
+    ///@}
     ~ParameterList();
 
+    /// Parses .plf text; `name` stands for the file in error messages.
     static ParameterList fromString(std::string_view text, std::string_view name = "<string>");
 
     /// Parses `file` and merges it over this list (later wins).
@@ -62,7 +67,7 @@ public:
     /// errors name "--set <assignment>".
     void applyOverride(std::string_view assignment);
 
-    bool has(std::string_view path) const;
+    bool has(std::string_view path) const; ///< a value or group is at `path`
     /// True when `path` names a group.
     bool isGroup(std::string_view path) const;
     /// Type of the node at path; throws when missing.
@@ -76,8 +81,13 @@ public:
     /// The raw value at path; throws when missing or a group.
     const Value& value(std::string_view path) const;
 
+    /// The value at `path` as T (int, std::int64_t, float, double, bool,
+    /// std::string or a std::vector of them; an int converts to a float);
+    /// throws te::Error naming the path and its location when missing or of
+    /// another type.
     template <class T>
     T get(std::string_view path) const;
+    /// The same, or `fallback` when nothing is at `path`.
     template <class T>
     T get(std::string_view path, const T& fallback) const {
         return has(path) ? get<T>(path) : fallback;
@@ -95,7 +105,7 @@ public:
 
     /// The whole tree as valid .plf text that parses back to an equal tree.
     std::string toPlf() const;
-    void printAll(std::ostream& os) const;
+    void printAll(std::ostream& os) const; ///< writes toPlf() to `os`
     /// Writes toPlf() to `file` through a temporary file renamed into place,
     /// so a failure never leaves a half-written file.
     void save(const std::filesystem::path& file) const;
@@ -103,18 +113,19 @@ public:
     /// Equal trees: same paths, same values, same order is not required.
     bool operator==(const ParameterList& other) const;
 
-    struct Node; // defined in the implementation
+    struct Node; ///< defined in the implementation
 private:
     Node& root();
     const Node& root() const;
     void mergeTree(const Node& tree);
 
-    std::unique_ptr<Node> m_root; // null only after a move
+    std::unique_ptr<Node> m_root; ///< null only after a move
     // Text of every loaded file by name, to quote lines in later errors.
     std::map<std::string, std::shared_ptr<const std::string>, std::less<>> m_sources;
 };
 
-// Explicitly instantiated in the implementation for the supported types.
+///@{
+/// ParameterList::get for one supported type, explicitly instantiated in the implementation.
 template <>
 int ParameterList::get<int>(std::string_view) const;
 template <>
@@ -140,4 +151,5 @@ std::vector<bool> ParameterList::get<std::vector<bool>>(std::string_view) const;
 template <>
 std::vector<std::string> ParameterList::get<std::vector<std::string>>(std::string_view) const;
 
+///@}
 } // namespace te

@@ -36,36 +36,45 @@
 
 namespace te {
 
+/// One declared parameter: type, default, documentation and rules.
 struct ParamSpec {
-    std::string path;
-    ValueType type = ValueType::Int;        // List for lists
-    ValueType elementType = ValueType::Int; // element type when type == List
-    Value defaultValue;
-    std::string doc;
-    std::string unitName;
-    std::optional<double> minValue, maxValue; // inclusive, for Int and Float (and list elements)
-    std::vector<std::string> choices;         // allowed values for String (and list elements)
+    std::string path;                       ///< full dotted key ("tracker.aruco.dictionary")
+    ValueType type = ValueType::Int;        ///< List for lists
+    ValueType elementType = ValueType::Int; ///< element type when type == List
+    Value defaultValue;   ///< what applyDefaults() sets; its type is the parameter's
+    std::string doc;      ///< one line for the reference and `config --defaults`
+    std::string unitName; ///< "px", "deg", ... (empty: none)
+    ///@{
+    /// Inclusive bounds, for Int and Float (and list elements).
+    std::optional<double> minValue, maxValue;
+    ///@} ///< inclusive, for Int and Float (and list elements)
+    std::vector<std::string> choices; ///< allowed values for String (and list elements)
     /// Extra check: returns an error text (e.g. "must be a power of two") or nullopt.
     std::function<std::optional<std::string>(const Value&)> check;
-    std::string checkDoc; // how the check reads in the docs
+    std::string checkDoc; ///< how the check reads in the docs
 
+    /// Allows lo..hi (inclusive).
     ParamSpec& range(double lo, double hi) {
         minValue = lo;
         maxValue = hi;
         return *this;
     }
+    /// Allows lo and above.
     ParamSpec& atLeast(double lo) {
         minValue = lo;
         return *this;
     }
+    /// Allows only these strings.
     ParamSpec& oneOf(std::vector<std::string> values) {
         choices = std::move(values);
         return *this;
     }
+    /// Sets the unit shown with the value.
     ParamSpec& unit(std::string u) {
         unitName = std::move(u);
         return *this;
     }
+    /// Adds `fn` as the extra check, described as `description` in the docs.
     ParamSpec& validate(std::function<std::optional<std::string>(const Value&)> fn,
                         std::string description) {
         check = std::move(fn);
@@ -74,12 +83,15 @@ struct ParamSpec {
     }
 };
 
+/// Every parameter a program accepts (see the top of this file).
 class Schema {
 public:
     /// Declares a parameter; its type is the default's type. A list default
     /// fixes the element type from its first element; pass `elementType`
     /// for an empty list default.
     ParamSpec& add(std::string path, Value defaultValue, std::string doc);
+    /// Declares a list parameter whose elements are `elementType` (so the
+    /// default may be empty).
     ParamSpec& addList(std::string path, ValueType elementType, Value::List defaultValue,
                        std::string doc);
     /// Documents a group (shown as a heading in the reference).
@@ -88,12 +100,15 @@ public:
     /// user data such as a demo's own free-form settings).
     void allowAnyUnder(std::string path);
 
-    const ParamSpec* find(std::string_view path) const;
+    const ParamSpec* find(std::string_view path) const; ///< null when not declared
+    /// Every parameter, in declaration order.
     const std::vector<ParamSpec>& params() const { return m_params; }
     /// Documented groups (path, doc) in declaration order.
     const std::vector<std::pair<std::string, std::string>>& groups() const { return m_groups; }
     /// Paths given to allowAnyUnder().
     const std::vector<std::string>& openGroups() const { return m_open; }
+    /// Adds `other`'s parameters, groups and open groups (a path declared in
+    /// both is a std::logic_error).
     void merge(const Schema& other);
 
     /// Adds every declared parameter missing from `pl` with its default.

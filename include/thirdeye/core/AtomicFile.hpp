@@ -53,13 +53,17 @@ std::size_t removeStalePartials(const std::filesystem::path& file);
 /// unless commit() renamed it into place.
 class PendingFile {
 public:
+    /// Plans to write `file`; `context` (an option name, "--output") starts
+    /// the error messages. Nothing touches the disk yet.
     PendingFile(std::filesystem::path file, std::string context);
     ~PendingFile();
+    /// Takes over `other`'s temporary (`other` then removes nothing).
     PendingFile(PendingFile&& other) noexcept;
     PendingFile& operator=(PendingFile&&) = delete;
     PendingFile(const PendingFile&) = delete;
     PendingFile& operator=(const PendingFile&) = delete;
 
+    /// The destination, as given.
     const std::filesystem::path& file() const { return m_file; }
     /// The path to write: the unique temporary, created on the first call
     /// (so the destination's folder may be made after construction), or the
@@ -77,12 +81,13 @@ public:
     bool direct() const { return m_direct; }
     /// Removes the temporary now (the destination is left as it was).
     void discard() noexcept;
+    /// commit() succeeded.
     bool committed() const { return m_done; }
 
 private:
-    std::filesystem::path m_file, m_target, m_temp; // m_target: m_file with a symlink followed
+    std::filesystem::path m_file, m_target, m_temp; ///< m_target: m_file with a symlink followed
     std::string m_context;
-    bool m_direct = false; // a FIFO or device: written in place
+    bool m_direct = false; ///< a FIFO or device: written in place
     bool m_done = false;
 };
 
@@ -98,6 +103,7 @@ public:
     void add(std::filesystem::path path, std::string bytes);
     /// All or (on a write error, te::Error) none.
     void commit(const std::string& context = {});
+    /// The files queued so far, with their contents.
     const std::vector<std::pair<std::filesystem::path, std::string>>& files() const {
         return m_files;
     }

@@ -9,15 +9,16 @@
 
 namespace te {
 
+/// A pinhole camera with lens distortion, as OpenCV describes it.
 struct CameraIntrinsics {
-    cv::Matx33d K = cv::Matx33d::eye();                // fx 0 cx / 0 fy cy / 0 0 1, pixels
-    cv::Mat distortion = cv::Mat::zeros(1, 5, CV_64F); // k1 k2 p1 p2 [k3 [k4 k5 k6]], CV_64F row
-    cv::Size imageSize;                                // the size K is valid for
+    cv::Matx33d K = cv::Matx33d::eye();                ///< fx 0 cx / 0 fy cy / 0 0 1, pixels
+    cv::Mat distortion = cv::Mat::zeros(1, 5, CV_64F); ///< k1 k2 p1 p2 [k3 [k4 k5 k6]], CV_64F row
+    cv::Size imageSize;                                ///< the size K is valid for
 
-    double fx() const { return K(0, 0); }
-    double fy() const { return K(1, 1); }
-    double cx() const { return K(0, 2); }
-    double cy() const { return K(1, 2); }
+    double fx() const { return K(0, 0); } ///< focal length along x, px
+    double fy() const { return K(1, 1); } ///< focal length along y, px
+    double cx() const { return K(0, 2); } ///< principal point x, px
+    double cy() const { return K(1, 2); } ///< principal point y, px
 };
 
 } // namespace te

@@ -38,6 +38,8 @@
 
 namespace te {
 
+/// The tracker's camera: intrinsics, where they came from, scaling to the
+/// frame size and the OpenGL projection (see the top of this file).
 class CameraModel {
 public:
     /// A 640x480 generic camera with a 60 degree horizontal field of view.
@@ -54,10 +56,12 @@ public:
     /// the image centre and `horizontalFovDeg` across the width.
     static CameraModel fromFieldOfView(double horizontalFovDeg, cv::Size size);
 
+    /// K, distortion and the size they are valid for.
     const CameraIntrinsics& intrinsics() const { return m_intrinsics; }
     /// The size the intrinsics are valid for; empty when the file had none.
     cv::Size imageSize() const { return m_intrinsics.imageSize; }
-    bool hasDistortion() const;
+    bool hasDistortion() const; ///< some distortion coefficient is not 0
+    /// Made from a field of view (no calibration): poses are approximate.
     bool isGeneric() const { return m_generic; }
     /// Where the model came from: a file name, "field of view 60 deg", ...
     const std::string& origin() const { return m_origin; }
@@ -84,7 +88,7 @@ private:
     CameraIntrinsics m_intrinsics;
     std::string m_origin;
     bool m_generic = false;
-    double m_fovDeg = 0; // generic models are rebuilt, not scaled, for another size
+    double m_fovDeg = 0; ///< generic models are rebuilt, not scaled, for another size
 };
 
 } // namespace te

@@ -35,10 +35,11 @@
 
 namespace te {
 
+/// One row of an EnumNames<E> table.
 template <class E>
 struct EnumName {
-    E value;
-    const char* name;
+    E value;          ///< the enumerator
+    const char* name; ///< its name in configuration files and messages
 };
 
 /// Specialise for each enum (see above); the primary template has no table.

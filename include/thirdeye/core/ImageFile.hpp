@@ -25,10 +25,14 @@
 
 namespace te {
 
+/// What an image file's header says, read before any pixel is decoded.
 struct ImageHeader {
-    std::string format; // "PNG", "JPEG", ...
+    std::string format; ///< "PNG", "JPEG", ...
+    ///@{
+    /// Size in pixels, as the header claims.
     std::uint64_t width = 0, height = 0;
-    bool truncated = false; // JPEG: no end-of-image marker after the scan
+    ///@}
+    bool truncated = false; ///< JPEG: no end-of-image marker after the scan
 };
 
 /// The format and declared size from the first bytes of an encoded image, or

@@ -33,15 +33,16 @@
 
 namespace te {
 
+/// The caps on hostile input (see above; each field's variable in the table).
 struct Limits {
-    std::uint64_t configBytes = 16ull << 20;
-    std::uint64_t calibrationBytes = 4ull << 20;
-    int calibrationDepth = 64; // nesting of maps, lists or XML elements
-    std::uint64_t modelBytes = 512ull << 20;
-    std::uint64_t modelVertices = 50'000'000;
-    std::uint64_t modelInstances = 100'000;
-    std::uint64_t imagePixels = 100'000'000;
-    std::uint64_t imageBytes = 512ull << 20;
+    std::uint64_t configBytes = 16ull << 20;     ///< bytes of a .plf file
+    std::uint64_t calibrationBytes = 4ull << 20; ///< bytes of a calibration file
+    int calibrationDepth = 64;                   ///< nesting of maps, lists or XML elements
+    std::uint64_t modelBytes = 512ull << 20;     ///< bytes of a model file and of each it refers to
+    std::uint64_t modelVertices = 50'000'000;    ///< vertices of one model, instances expanded
+    std::uint64_t modelInstances = 100'000;      ///< glTF node instances
+    std::uint64_t imagePixels = 100'000'000;     ///< width x height of one image
+    std::uint64_t imageBytes = 512ull << 20;     ///< bytes of one image file
 };
 
 /// The caps, each from its environment variable when set to a positive number.

@@ -58,11 +58,12 @@ public:
     LogCapture(const LogCapture&) = delete;
     LogCapture& operator=(const LogCapture&) = delete;
 
+    /// One message captured.
     struct Entry {
-        LogLevel level;
-        std::string text;
+        LogLevel level;   ///< its level
+        std::string text; ///< as logged, without the "thirdeye info: " prefix
     };
-    std::vector<Entry> entries() const;
+    std::vector<Entry> entries() const; ///< the messages so far, in order
     /// True when some message at `level` or above contains `needle`.
     bool contains(std::string_view needle, LogLevel level = LogLevel::Debug) const;
 

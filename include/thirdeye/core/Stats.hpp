@@ -23,27 +23,36 @@ namespace te {
 /// Seconds on the monotonic clock (frame timestamps, timers).
 double nowSeconds();
 
+/// Per-stage timings: each stage keeps its last `capacity` samples (ms) for
+/// the median, 95th percentile and mean shown in the table and the bench.
 class Stats {
 public:
-    using StageId = std::size_t;
+    using StageId = std::size_t; ///< a stage's index, from stage()
 
+    /// Keeps up to `capacity` samples per stage (older ones are overwritten).
     explicit Stats(std::size_t capacity = 8192);
 
     /// Registers a stage (or finds it); stages keep registration order.
     StageId stage(std::string_view name);
     /// Records one sample, in milliseconds.
     void add(StageId id, double ms);
+    /// Records one sample for the stage called `name` (registered if new).
     void add(std::string_view name, double ms) { add(stage(name), ms); }
 
+    /// One stage's figures.
     struct Summary {
-        std::string name;
-        std::size_t count = 0;                                  // samples recorded in total
-        double median = 0, p95 = 0, mean = 0, min = 0, max = 0; // ms, over the kept samples
+        std::string name;      ///< as registered
+        std::size_t count = 0; ///< samples recorded in total
+        ///@{
+        /// ms, over the kept samples
+        double median = 0, p95 = 0, mean = 0, min = 0, max = 0;
+        ///@}
     };
-    std::vector<Summary> summary() const;
+    std::vector<Summary> summary() const; ///< every stage, in registration order
     /// The summary as an aligned text table.
     std::string report() const;
-    void clear();
+    void clear(); ///< forgets every stage and sample
+    /// Stages registered.
     std::size_t stageCount() const { return m_stages.size(); }
 
 private:
@@ -66,7 +75,8 @@ inline std::chrono::steady_clock::time_point steadyNow() {
 /// reads the clock: the steady clock, or a fake one in tests.
 class ScopedTimer {
 public:
-    using Now = std::chrono::steady_clock::time_point (*)();
+    using Now = std::chrono::steady_clock::time_point (*)(); ///< a clock to read
+    /// Starts timing stage `id` of `stats`.
     ScopedTimer(Stats& stats, Stats::StageId id, Now now = &steadyNow)
         : m_stats(stats), m_id(id), m_now(now), m_start(now()) {}
     ~ScopedTimer() {

@@ -48,20 +48,22 @@ struct EnumNames<BoardType> {
         {BoardType::None, "none"}, {BoardType::Grid, "grid"}, {BoardType::Charuco, "charuco"}};
 };
 
+/// A board of markers as the configuration describes it (tracker.board.*).
 struct BoardDefinition {
-    BoardType type = BoardType::None;
-    std::string dictionary = "DICT_6X6_250"; // marker dictionary by name (markers/Dictionary.hpp)
-    int columns = 5;          // markers (grid) or chessboard squares (charuco) along x
-    int rows = 7;             // along y
-    double markerSize = 0.04; // marker side (black square), metres
-    double separation = 0.01; // grid: gap between neighbouring markers, metres
-    double squareSize = 0.04; // charuco: chessboard square side, metres
-    int firstId = 0;          // grid: id of the top-left marker; ids grow along rows
+    BoardType type = BoardType::None;        ///< none: no board
+    std::string dictionary = "DICT_6X6_250"; ///< marker dictionary by name (markers/Dictionary.hpp)
+    int columns = 5;          ///< markers (grid) or chessboard squares (charuco) along x
+    int rows = 7;             ///< along y
+    double markerSize = 0.04; ///< marker side (black square), metres
+    double separation = 0.01; ///< grid: gap between neighbouring markers, metres
+    double squareSize = 0.04; ///< charuco: chessboard square side, metres
+    int firstId = 0;          ///< grid: id of the top-left marker; ids grow along rows
 
     /// Markers on the board: columns*rows (grid), the white squares (charuco).
     int markerCount() const;
     /// First and last marker id used (charuco ids start at 0).
     int firstMarkerId() const { return type == BoardType::Grid ? firstId : 0; }
+    /// The last marker id used.
     int lastMarkerId() const { return firstMarkerId() + markerCount() - 1; }
     /// Width x height of the printed pattern (marker grid or chessboard), metres.
     cv::Size2d extent() const;

@@ -29,6 +29,7 @@ struct apriltag_family;
 
 namespace te {
 
+/// One marker family's cells, by name (see the top of this file).
 class MarkerFamily {
 public:
     /// An ArUco dictionary name (case-insensitive) or an AprilTag family name
@@ -42,7 +43,7 @@ public:
 
     /// The canonical name ("DICT_6X6_250", "tag36h11").
     const std::string& name() const;
-    bool isAprilTag() const;
+    bool isAprilTag() const; ///< an AprilTag 3 family (tag36h11, ...), not an ArUco dictionary
     /// The libapriltag family (owned by this handle and its copies); null
     /// for ArUco dictionaries.
     apriltag_family* aprilTagFamily() const;

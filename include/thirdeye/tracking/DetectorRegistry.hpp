@@ -26,6 +26,7 @@ namespace te {
 class Binder;
 struct TrackerOptions;
 
+/// One detector backend: its name, its configuration keys and its factory.
 struct DetectorBackend {
     /// The value of tracker.backend that selects it.
     std::string name;

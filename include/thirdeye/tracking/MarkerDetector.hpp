@@ -25,8 +25,9 @@ namespace te {
 
 struct BoardDefinition;
 
+/// One marker a MarkerDetector found: id and image corners.
 struct Detection {
-    int id = -1;
+    int id = -1; ///< id in the detector's marker set (0 .. idCount() - 1)
     /// Top-left, top-right, bottom-right, bottom-left of the marker as
     /// printed, OpenCV pixel convention (centre of the top-left pixel at 0, 0).
     std::array<cv::Point2f, 4> corners{};
@@ -37,6 +38,7 @@ struct Detection {
     float decisionMargin = -1;
 };
 
+/// The backend interface (see the top of this file).
 class MarkerDetector {
 public:
     virtual ~MarkerDetector() = default;

@@ -31,18 +31,23 @@ namespace te {
 
 /// One pose hypothesis: marker (or board) → OpenCV camera.
 struct PoseSolution {
-    cv::Vec3d rvec{0, 0, 0};      // Rodrigues rotation vector
-    cv::Vec3d tvec{0, 0, 0};      // translation, units of the marker side (patternwidth)
-    double reprojectionError = 0; // RMS over the corners, pixels (distorted image)
+    cv::Vec3d rvec{0, 0, 0};      ///< Rodrigues rotation vector
+    cv::Vec3d tvec{0, 0, 0};      ///< translation, units of the marker side (patternwidth)
+    double reprojectionError = 0; ///< RMS over the corners, pixels (distorted image)
 };
 
+/// One marker found in a frame: its id, corners, both pose hypotheses and
+/// the one chosen (see the top of this file for the conventions).
 struct MarkerInfo {
-    int id = -1;
-    std::array<cv::Point2f, 4> corners{};   // sub-pixel image corners, order above
-    cv::Point2f center;                     // intersection of the diagonals, pixels
-    glm::mat4 modelMatrix{1.0f};            // marker → OpenGL camera
-    cv::Vec3d rvec{0, 0, 0}, tvec{0, 0, 0}; // the chosen pose, OpenCV convention
-    double reprojectionError = 0;           // RMS px of the chosen (unfiltered) pose
+    int id = -1; ///< the id in the tracker's marker set (Tracker::markerSet())
+    std::array<cv::Point2f, 4> corners{}; ///< sub-pixel image corners, order above
+    cv::Point2f center;                   ///< intersection of the diagonals, pixels
+    glm::mat4 modelMatrix{1.0f};          ///< marker → OpenGL camera
+    ///@{
+    /// The chosen pose (marker → OpenCV camera: Rodrigues vector, translation).
+    cv::Vec3d rvec{0, 0, 0}, tvec{0, 0, 0};
+    ///@}
+    double reprojectionError = 0; ///< RMS px of the chosen (unfiltered) pose
     /// The two IPPE solutions had close reprojection errors (ratio above
     /// tracker.pose.ambiguityratio): the pose may be the mirrored one. The
     /// tracker then picks the solution closest to this id's previous pose.
@@ -50,37 +55,39 @@ struct MarkerInfo {
     /// Both IPPE solutions, sorted by reprojection error (solutions[0] is the
     /// better fit); solutionCount is 2 except in degenerate cases.
     std::array<PoseSolution, 2> solutions{};
-    int solutionCount = 0;
-    int chosen = 0; // which solution rvec/tvec came from (before filtering)
-    /// Decoding quality from the backend: bits corrected (-1: not reported)
-    /// and AprilTag's decision margin (grey levels; -1: not reported).
-    int hamming = -1;
+    int solutionCount = 0; ///< valid entries of `solutions` (0..2)
+    int chosen = 0;        ///< which solution rvec/tvec came from (before filtering)
+    int hamming = -1;      ///< bits the backend corrected when decoding (-1: not reported)
+    /// AprilTag's decision margin, grey levels, higher is surer (-1: not reported).
     float decisionMargin = -1;
-    bool filtered = false; // rvec/tvec/modelMatrix went through the pose filter
+    bool filtered = false; ///< rvec/tvec/modelMatrix went through the pose filter
 };
 
 /// The pose of the configured board (tracker.board), from every visible
 /// marker of it. Board coordinates as in markers/Board.hpp but with the
 /// origin moved to the centre of the printed pattern (x right, y up, z out).
 struct BoardPose {
-    bool found = false;
-    int markersUsed = 0; // board markers seen this frame
-    int pointsUsed = 0;  // 2D-3D correspondences in the fit (ChArUco: chessboard corners)
-    bool fromCharucoCorners = false;        // ChArUco corners were used (else marker corners)
-    cv::Vec3d rvec{0, 0, 0}, tvec{0, 0, 0}; // board → OpenCV camera
-    glm::mat4 modelMatrix{1.0f};            // board → OpenGL camera
-    double reprojectionError = 0;           // RMS px over the points used
-    bool filtered = false;
+    bool found = false;  ///< the board's pose was estimated this frame (the rest is valid)
+    int markersUsed = 0; ///< board markers seen this frame
+    int pointsUsed = 0;  ///< 2D-3D correspondences in the fit (ChArUco: chessboard corners)
+    bool fromCharucoCorners = false; ///< ChArUco corners were used (else marker corners)
+    ///@{
+    /// Board → OpenCV camera (Rodrigues vector, translation in patternwidth units).
+    cv::Vec3d rvec{0, 0, 0}, tvec{0, 0, 0};
+    ///@}
+    glm::mat4 modelMatrix{1.0f};  ///< board → OpenGL camera
+    double reprojectionError = 0; ///< RMS px over the points used
+    bool filtered = false;        ///< the pose went through the pose filter
 };
 
 /// Everything found in one frame; the tracker owns it and reuses its buffers.
 struct TrackingResult {
-    std::int64_t frameIndex = 0;
-    std::vector<MarkerInfo> markers;
-    BoardPose board;
-    bool fullSearch = true; // false when the video fast path searched only near previous markers
-    double detectMs = 0;    // detection (candidates, decoding, corner refinement)
-    double poseMs = 0;      // pose, disambiguation, filter, board
+    std::int64_t frameIndex = 0;     ///< Frame::index of the frame tracked
+    std::vector<MarkerInfo> markers; ///< markers with a pose (tracker.ids only, if set)
+    BoardPose board;                 ///< the board's pose (found = false without tracker.board)
+    bool fullSearch = true; ///< false when the video fast path searched only near previous markers
+    double detectMs = 0;    ///< detection (candidates, decoding, corner refinement)
+    double poseMs = 0;      ///< pose, disambiguation, filter, board
 };
 
 } // namespace te

@@ -19,17 +19,19 @@
 
 namespace te {
 
+/// Settings of the One-Euro pose filter (tracker.filter.*).
 struct PoseFilterOptions {
-    bool enabled = false;              // the tracker filters poses only when set
-    double translationMinCutoff = 1.0; // Hz: cut-off at rest (lower = smoother, more lag)
-    double translationBeta = 20.0;  // Hz per (pattern-width unit / s): how fast the cut-off rises
-    double rotationMinCutoff = 1.0; // Hz
-    double rotationBeta = 2.0;      // Hz per (rad / s)
-    double derivativeCutoff = 1.0;  // Hz: smoothing of the speed estimate
-    double rate = 30.0;             // Hz: assumed frame rate when timestamps do not advance
-    int resetAfter = 5;             // frames: a marker unseen for longer starts a fresh filter
+    bool enabled = false;              ///< the tracker filters poses only when set
+    double translationMinCutoff = 1.0; ///< Hz: cut-off at rest (lower = smoother, more lag)
+    double translationBeta = 20.0;  ///< Hz per (pattern-width unit / s): how fast the cut-off rises
+    double rotationMinCutoff = 1.0; ///< Hz
+    double rotationBeta = 2.0;      ///< Hz per (rad / s)
+    double derivativeCutoff = 1.0;  ///< Hz: smoothing of the speed estimate
+    double rate = 30.0;             ///< Hz: assumed frame rate when timestamps do not advance
+    int resetAfter = 5;             ///< frames: a marker unseen for longer starts a fresh filter
 };
 
+/// Smooths one marker's (or the board's) pose over time.
 class PoseFilter {
 public:
     virtual ~PoseFilter() = default;
@@ -39,8 +41,11 @@ public:
     virtual void reset() = 0;
 };
 
+/// The One-Euro filter (Casiez et al. 2012) on translation and rotation:
+/// little lag when moving fast, little jitter at rest.
 class OneEuroPoseFilter final : public PoseFilter {
 public:
+    /// A filter with no history yet.
     explicit OneEuroPoseFilter(const PoseFilterOptions& options = {});
     void apply(double timestamp, cv::Vec3d& rvec, cv::Vec3d& tvec) override;
     void reset() override { m_initialized = false; }
@@ -49,10 +54,10 @@ private:
     PoseFilterOptions m_options;
     bool m_initialized = false;
     double m_lastTime = 0;
-    cv::Vec3d m_t;             // filtered translation
-    cv::Vec3d m_dt;            // filtered translational velocity
-    cv::Vec4d m_q;             // filtered rotation, quaternion (w, x, y, z)
-    double m_angularSpeed = 0; // filtered, rad/s
+    cv::Vec3d m_t;             ///< filtered translation
+    cv::Vec3d m_dt;            ///< filtered translational velocity
+    cv::Vec4d m_q;             ///< filtered rotation, quaternion (w, x, y, z)
+    double m_angularSpeed = 0; ///< filtered, rad/s
 };
 
 } // namespace te

@@ -20,6 +20,7 @@
 
 #include <glm/mat4x4.hpp>
 #include <memory>
+#include <string>
 #include <thirdeye/core/CameraModel.hpp>
 #include <thirdeye/input/Frame.hpp>
 #include <thirdeye/tracking/MarkerDetector.hpp>
@@ -29,6 +30,7 @@
 
 namespace te {
 
+/// Finds markers and their poses frame by frame (see the top of this file).
 class Tracker {
 public:
     virtual ~Tracker() = default;
@@ -39,10 +41,15 @@ public:
     virtual const TrackingResult& track(const Frame& frame) = 0;
     /// The result of the last track()/findMarkers() call.
     virtual const TrackingResult& lastResult() const = 0;
+    /// lastResult().board: the board pose of the last frame.
     const BoardPose& lastBoardPose() const { return lastResult().board; }
 
     /// The camera as used for the last frame (scaled to its size).
     virtual const CameraModel& camera() const = 0;
+    /// The marker set ids are reported in (MarkerDetector::markerSet():
+    /// "DICT_6X6_250", "tag36h11"); with tracker.aruco.dictionary = auto,
+    /// "auto" until a dictionary is chosen, then the chosen one.
+    virtual std::string markerSet() const { return {}; }
     /// camera().projectionMatrix(tracker.near, tracker.far).
     virtual glm::mat4 projectionMatrix() const = 0;
     /// Forgets all temporal state (previous poses, filters, fast-path ROIs),

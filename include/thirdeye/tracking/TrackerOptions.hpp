@@ -44,9 +44,11 @@ struct EnumNames<CornerRefinement> {
 
 /// OpenCV ArUco (cv::aruco::DetectorParameters; names in brackets).
 struct ArucoOptions {
-    std::string dictionary = "DICT_6X6_250";                     // te::arucoDictionary name
-    CornerRefinement cornerRefinement = CornerRefinement::Edges; // [cornerRefinementMethod] or ours
-    int cornerRefinementWinSize = 5; // px, half window of the sub-pixel search
+    /// A te::arucoDictionary name, or "auto" (DictionaryProbe.hpp).
+    std::string dictionary = "DICT_6X6_250";
+    CornerRefinement cornerRefinement =
+        CornerRefinement::Edges;     ///< [cornerRefinementMethod] or ours
+    int cornerRefinementWinSize = 5; ///< px, half window of the sub-pixel search
     /// ArUco3 mode [useAruco3Detection]: candidates are searched in an image
     /// downscaled so that the smallest wanted marker (minMarkerSize) is
     /// `minSideLengthCanonical` pixels wide there, with one threshold window;
@@ -62,33 +64,35 @@ struct ArucoOptions {
     /// [minMarkerLengthRatioOriginalImg] as is (with tau_c uncapped),
     /// overriding minMarkerSize; < 0: derived.
     double minMarkerLengthRatio = -1;
-    double adaptiveThreshConstant = 7; // grey levels [adaptiveThreshConstant]
+    double adaptiveThreshConstant = 7; ///< grey levels [adaptiveThreshConstant]
+    ///@{
     /// Threshold windows, px [adaptiveThreshWinSizeMin/Max/Step]; 0 = auto:
     /// one 7 px window in fast mode (the image is scaled for it), OpenCV's
     /// 3..23 step 10 otherwise.
     int adaptiveThreshWinSizeMin = 0;
     int adaptiveThreshWinSizeMax = 0;
     int adaptiveThreshWinSizeStep = 0;
-    double minMarkerPerimeterRate = 0.03; // of the larger image side
+    ///@}
+    double minMarkerPerimeterRate = 0.03; ///< of the larger image side
     /// Of the dictionary's correction capability; -1: 0 for
     /// DICT_APRILTAG_16h5 and _25h9 (too few bits between codes: corrected
     /// reads there are mostly false ids), OpenCV's 0.6 otherwise.
     double errorCorrectionRate = -1;
-    bool detectInverted = false; // also white-on-black markers
+    bool detectInverted = false; ///< also white-on-black markers
     /// ArUco3: the candidates detectMarkers rejects are read again at full
     /// resolution from edge-refined corners (ArucoBackend.cpp says why).
     bool secondLook = true;
-    int borderBits = 1; // from tracker.borderwidth (see docs/tracking.md)
+    int borderBits = 1; ///< from tracker.borderwidth (see docs/tracking.md)
 };
 
 /// AprilTag 3 (apriltag_detector_t fields in brackets).
 struct AprilTagOptions {
-    std::string family = "tag36h11"; // tag36h11, tag25h9, tag16h5, tagStandard41h12
-    double quadDecimate = 2.0;       // [quad_decimate] quads found at 1/n resolution
-    double quadSigma = 0.0;          // px [quad_sigma] Gaussian blur before segmentation
-    int threads = 1;                 // [nthreads]
-    bool refineEdges = true;         // [refine_edges] snap edges to strong gradients
-    double decodeSharpening = 0.25;  // [decode_sharpening]
+    std::string family = "tag36h11"; ///< tag36h11, tag25h9, tag16h5, tagStandard41h12
+    double quadDecimate = 2.0;       ///< [quad_decimate] quads found at 1/n resolution
+    double quadSigma = 0.0;          ///< px [quad_sigma] Gaussian blur before segmentation
+    int threads = 1;                 ///< [nthreads]
+    bool refineEdges = true;         ///< [refine_edges] snap edges to strong gradients
+    double decodeSharpening = 0.25;  ///< [decode_sharpening]
     /// Bit errors corrected (apriltag_detector_add_family_bits); -1: per
     /// family, 0 for tag16h5 and tag25h9 (minimum Hamming distances 5 and 9
     /// leave too little room: corrected decodes there are mostly false ids),
@@ -98,6 +102,7 @@ struct AprilTagOptions {
     double minDecisionMargin = 0;
 };
 
+/// Pose estimation (tracker.pose.*).
 struct PoseOptions {
     /// The two IPPE solutions count as ambiguous when
     /// error(best) / error(second) >= this ratio (0..1); then the one closer
@@ -110,31 +115,32 @@ struct PoseOptions {
 /// fullSearchInterval frames (new markers), and at once when a marker of
 /// the previous frame is not found near where it was.
 struct VideoOptions {
-    bool enabled = false;
-    int fullSearchInterval = 10; // frames: search the whole frame at least this often
-    double roiMargin = 0.4;      // ROI = marker's bounding box grown by this fraction of its side
+    bool enabled = false;        ///< off: every frame is searched whole
+    int fullSearchInterval = 10; ///< frames: search the whole frame at least this often
+    double roiMargin = 0.4;      ///< ROI = marker's bounding box grown by this fraction of its side
     /// The ArUco3 minimum marker length inside an ROI is this fraction of
     /// the smallest marker side seen there in the previous frame.
     double minSizeFraction = 0.7;
 };
 
+/// Every tracker setting (the `tracker` group); defaults are the schema's.
 struct TrackerOptions {
     /// A te::detectorBackends() name: "aruco", "apriltag", or a registered one.
     std::string backend = "aruco";
-    std::string calibrationFile; // empty: generic camera from `fov`, with a warning
-    double fov = 60.0;           // deg, horizontal, for the generic camera
-    double nearPlane = 0.01;     // projection near plane, patternwidth units
-    double farPlane = 100.0;     // projection far plane
-    double patternWidth = 0.05;  // side of a marker's black square, sets the pose units
-    int threshold = -1;          // thesis key; neither backend uses a fixed threshold
-    double borderWidth = 0.125;  // thesis key: black border / marker side
-    std::vector<int> ids;        // report only these ids (empty: all)
-    ArucoOptions aruco;
-    AprilTagOptions apriltag;
-    PoseOptions pose;
-    PoseFilterOptions filter;
-    VideoOptions video;
-    BoardDefinition board;
+    std::string calibrationFile; ///< empty: generic camera from `fov`, with a warning
+    double fov = 60.0;           ///< deg, horizontal, for the generic camera
+    double nearPlane = 0.01;     ///< projection near plane, patternwidth units
+    double farPlane = 100.0;     ///< projection far plane
+    double patternWidth = 0.05;  ///< side of a marker's black square, sets the pose units
+    int threshold = -1;          ///< thesis key; neither backend uses a fixed threshold
+    double borderWidth = 0.125;  ///< thesis key: black border / marker side
+    std::vector<int> ids;        ///< report only these ids (empty: all)
+    ArucoOptions aruco;          ///< tracker.aruco.*
+    AprilTagOptions apriltag;    ///< tracker.apriltag.*
+    PoseOptions pose;            ///< tracker.pose.*
+    PoseFilterOptions filter;    ///< tracker.filter.*
+    VideoOptions video;          ///< tracker.video.*
+    BoardDefinition board;       ///< tracker.board.*
     /// The options of backends without a member above, by backend name;
     /// reach them through backendOptions<T>(options, name).
     std::map<std::string, std::any> backendExtras;

@@ -1,7 +1,7 @@
 te_add_test(te_calib_tests
   SOURCES CalibratorTest.cpp MarkerSheetTest.cpp BoardSheetTest.cpp GridSizeTest.cpp
   LIBS thirdeye::calib thirdeye::markers thirdeye::config opencv_imgcodecs opencv_imgproc
-       opencv_calib3d opencv_aruco opencv_videoio PkgConfig::apriltag
+       opencv_calib3d opencv_aruco opencv_videoio PkgConfig::apriltag nlohmann_json::nlohmann_json
   LABELS unit)
 # The written camera file must load into the tracker's CameraModel.
 if(TARGET te_tracking)

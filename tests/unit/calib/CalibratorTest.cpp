@@ -21,6 +21,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -116,7 +117,7 @@ TEST(CalibrateReal, ChessboardSamplePhotos) {
     // The coverage picture lies beside it.
     const cv::Mat cov = cv::imread((out / "camera.coverage.png").string());
     EXPECT_EQ(cov.size(), cv::Size(640, 480));
-    EXPECT_EQ(te::test::fileCount(out.path()), 2); // no temporary left
+    EXPECT_EQ(te::test::fileCount(out.path()), 3); // + camera.report.json; no temporary left
 
 #ifdef TE_HAVE_TRACKING
     const te::CameraModel cam = te::CameraModel::fromFile(job.output);
@@ -283,6 +284,65 @@ TEST(CalibrateSynthetic, VideoFileWithRepeatedFrames) {
     cv::FileStorage fs(job.output.string(), cv::FileStorage::READ);
     ASSERT_TRUE(fs.isOpened());
     EXPECT_EQ(static_cast<int>(fs["nr_of_frames"]), 6);
+}
+
+// The JSON report beside the camera file: every view with its status and
+// reason, the fit's numbers as the result has them (docs/calibration.md).
+TEST(CalibrateReport, JsonBesideTheCameraFileListsEveryView) {
+    ScratchDir out;
+    std::filesystem::create_directories(out / "shots");
+    for (int i = 0; i < 5; ++i)
+        cv::imwrite((out / "shots" / ("view" + std::to_string(i) + ".png")).string(),
+                    syntheticView(i));
+    cv::imwrite((out / "shots" / "view5-grey.png").string(),
+                cv::Mat(kImage, CV_8UC1, cv::Scalar(128)));
+    te::CalibrationJob job;
+    job.input.images = {(out / "shots").string()};
+    job.output = out / "cam.yml";
+    job.calibrator.pattern.squareSize = kSquare;
+    job.calibrator.flags = cv::CALIB_FIX_K3;
+    const te::CalibrationResult r = te::runCalibration(job);
+    EXPECT_EQ(te::reportPath(job), out / "cam.report.json");
+    std::ifstream in(out / "cam.report.json");
+    ASSERT_TRUE(in) << "no report";
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["version"], 1);
+    EXPECT_EQ(j["cameraFile"], job.output.string());
+    EXPECT_EQ(j["coverageImage"], (out / "cam.coverage.png").string());
+    EXPECT_EQ(j["pattern"]["type"], "chessboard");
+    EXPECT_EQ(j["pattern"]["size"], nlohmann::json({9, 6}));
+    EXPECT_DOUBLE_EQ(j["pattern"]["squareSize"].get<double>(), kSquare);
+    EXPECT_EQ(j["imageSize"], nlohmann::json({640, 480}));
+    EXPECT_EQ(j["viewsOffered"], 6);
+    EXPECT_EQ(j["viewsUsed"], 5);
+    EXPECT_EQ(j["viewsRejected"], 1);
+    EXPECT_EQ(j["rejectedBy"], nlohmann::json({{"pattern not found", 1}}));
+    EXPECT_DOUBLE_EQ(j["rms"].get<double>(), r.rms);
+    EXPECT_LT(j["rms"].get<double>(), 0.1);
+    EXPECT_EQ(j["fits"], r.fits);
+    EXPECT_EQ(j["flags"], cv::CALIB_FIX_K3);
+    EXPECT_DOUBLE_EQ(j["intrinsics"]["fx"].get<double>(), r.camera.fx());
+    EXPECT_DOUBLE_EQ(j["intrinsics"]["cy"].get<double>(), r.camera.cy());
+    EXPECT_EQ(j["intrinsics"]["distortion"].size(), 5u);
+    EXPECT_DOUBLE_EQ(j["coverage"]["fraction"].get<double>(), r.coverage.fraction());
+    EXPECT_EQ(j["coverage"]["grid"], nlohmann::json({12, 9}));
+    EXPECT_TRUE(j["coverage"]["advice"].is_string());
+    const auto& views = j["views"];
+    ASSERT_EQ(views.size(), 6u);
+    for (std::size_t i = 0; i < 5; ++i) {
+        EXPECT_EQ(views[i]["name"], "view" + std::to_string(i) + ".png");
+        EXPECT_TRUE(views[i]["used"].get<bool>());
+        EXPECT_EQ(views[i]["status"], "accepted");
+        EXPECT_EQ(views[i]["corners"], 54);
+        EXPECT_DOUBLE_EQ(views[i]["error"].get<double>(), r.views[i].error);
+        EXPECT_GT(views[i]["edgeWidth"].get<double>(), 0.0);
+    }
+    EXPECT_FALSE(views[5]["used"].get<bool>());
+    EXPECT_EQ(views[5]["status"], "pattern not found");
+    EXPECT_THAT(views[5]["reason"].get<std::string>(), HasSubstr("chessboard 9x6 not found"));
+    EXPECT_TRUE(views[5]["error"].is_null());
+    EXPECT_TRUE(views[5]["edgeWidth"].is_null());
+    EXPECT_EQ(te::test::fileCount(out.path()), 9); // 6 shots, camera, coverage, report
 }
 
 TEST(CalibrateErrors, NoImagesFound) {
