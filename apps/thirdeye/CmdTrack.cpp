@@ -205,7 +205,8 @@ constexpr int kProbeFrames = 30;
 // backend: the dictionaries the candidates decode in, and what to set.
 std::string noMarkerHint(const DictionaryProbe& probe, bool automatic) {
     const std::vector<DictionaryVote> votes = probe.votes();
-    const std::string probed = std::to_string(probe.framesProbed()) + " frames probed";
+    const int n = probe.framesProbed();
+    const std::string probed = std::to_string(n) + (n == 1 ? " frame probed" : " frames probed");
     if (votes.empty())
         return "no candidate decodes in any ArUco dictionary (" + probed +
                "): no markers in view, too small, or too blurred?";

@@ -1,6 +1,7 @@
 #include "ArucoBackend.hpp"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <thirdeye/input/PixelConversion.hpp>
@@ -32,6 +33,9 @@ std::string smallestHolding(const std::string& family, int maxId) {
     return family;
 }
 
+// Decodes whose cells read less cleanly than this (cellPurity) are not counted.
+constexpr double kMinPurity = 0.9;
+
 bool inside(const std::array<cv::Point2f, 4>& quad, cv::Point2f p) {
     return cv::pointPolygonTest(std::vector<cv::Point2f>(quad.begin(), quad.end()), p, false) >= 0;
 }
@@ -40,12 +44,37 @@ cv::Point2f centreOf(const Detection& d) {
     return (d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]) * 0.25f;
 }
 
+// How cleanly the quad reads as `cells` x `cells` cells: the marker warped to
+// 8 px per cell and binarised (Otsu), each cell's share of its majority
+// colour over its inner 6x6 px, averaged. A marker of that grid reads near 1;
+// a marker of a finer grid (a 6x6 marker decoded as 4x4) straddles cells and
+// reads lower. `canonical` and `binary` are reused.
+double cellPurity(const cv::Mat& gray, const Detection& d, int cells, cv::Mat& canonical,
+                  cv::Mat& binary) {
+    const int px = 8, side = cells * px;
+    const std::array<cv::Point2f, 4> dst = {
+        cv::Point2f(-0.5f, -0.5f), cv::Point2f(side - 0.5f, -0.5f),
+        cv::Point2f(side - 0.5f, side - 0.5f), cv::Point2f(-0.5f, side - 0.5f)};
+    const cv::Mat H = cv::getPerspectiveTransform(d.corners.data(), dst.data());
+    cv::warpPerspective(gray, canonical, H, cv::Size(side, side), cv::INTER_LINEAR);
+    cv::threshold(canonical, binary, 125, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+    double sum = 0;
+    for (int y = 0; y < cells; ++y)
+        for (int x = 0; x < cells; ++x) {
+            const double white =
+                cv::countNonZero(binary(cv::Rect(x * px + 1, y * px + 1, px - 2, px - 2))) /
+                static_cast<double>((px - 2) * (px - 2));
+            sum += std::max(white, 1 - white);
+        }
+    return sum / (cells * cells);
+}
+
 } // namespace
 
 struct DictionaryProbe::Impl {
     struct Family {
         std::string name;
-        int bits = 0, codes = 0;
+        int bits = 0, codes = 0, borderBits = 1;
         std::unique_ptr<ArucoBackend> backend;
         std::vector<Detection> found; // this frame's
         DictionaryVote vote;
@@ -53,6 +82,7 @@ struct DictionaryProbe::Impl {
     std::vector<Family> families; // strongest first: most bits, then fewest codes
     int frames = 0;
     Frame grayFrame;
+    cv::Mat canonical, binary; // cellPurity()'s
 };
 
 const std::vector<std::string>& DictionaryProbe::families() {
@@ -74,6 +104,7 @@ DictionaryProbe::DictionaryProbe(const TrackerOptions& options) : m_impl(std::ma
         a.dictionary = name;
         a.errorCorrectionRate = 0; // exact decodes only
         a.borderBits = arucoBorderBits(options.borderWidth, f.bits);
+        f.borderBits = a.borderBits;
         f.backend = std::make_unique<ArucoBackend>(a);
         f.vote.family = name;
         m_impl->families.push_back(std::move(f));
@@ -95,6 +126,13 @@ void DictionaryProbe::add(const cv::Mat& gray) {
     for (auto& f : fam) {
         f.found.clear();
         f.backend->detect(gray, 0, {0, 0}, f.found);
+        // Measured: real markers read 0.93-1.0 (small ChArUco markers in
+        // choriginal.jpg lowest), 4x4 decodes of 6x6 markers and of the
+        // old-dictionary markers of gboriginal.png 0.78-0.87 (a few 0.97+).
+        std::erase_if(f.found, [&](const Detection& d) {
+            return cellPurity(gray, d, f.bits + 2 * f.borderBits, m_impl->canonical,
+                              m_impl->binary) < kMinPurity;
+        });
     }
     // A candidate read by a stronger family (earlier in the list) does not
     // count for a weaker one.

@@ -58,6 +58,8 @@
 
 namespace te {
 
+/// The frame loop of a demo: input, tracking, rendering, sinks, timings.
+/// Derive from it and override render() (see the top of this file).
 class App {
 public:
     App();
@@ -67,8 +69,8 @@ public:
 
     /// Configuration sources; call before setup()/run().
     void setArguments(AppArguments args);
-    void addConfigFile(const std::filesystem::path& file);
-    void addOverride(const std::string& assignment);
+    void addConfigFile(const std::filesystem::path& file); ///< merged after earlier files
+    void addOverride(const std::string& assignment);       ///< "path=value", after the files
     /// Window input goes to `handler` first (in the order added), to the
     /// app's onKey()/onMouse...() only when no handler used it. The handler
     /// must live as long as the app runs (a member of the demo).
@@ -87,17 +89,18 @@ public:
     /// prints the timings.
     void finish();
 
-    double fps() const;
+    double fps() const; ///< frames per second, smoothed over the recent steps
     /// Render at most `fps` frames per second (0: no limit), e.g. the video's
     /// rate as in thesis Program 8.
     void setFpsLimit(double fps);
-    void requestQuit();
-    void setPaused(bool paused);
-    bool paused() const;
+    void requestQuit();          ///< the next step() returns false
+    void setPaused(bool paused); ///< keep showing the current frame (Space)
+    bool paused() const;         ///< see setPaused()
     /// Saves the next rendered frame to output.screenshots (or `file`).
     void requestScreenshot(std::filesystem::path file = {});
-    std::int64_t framesRendered() const;
+    std::int64_t framesRendered() const; ///< frames rendered so far
 
+    /// The configuration in use: validated, defaults applied (after setup()).
     const ParameterList& config() const;
     /// The schema in use (after setup()).
     const Schema& schema() const;
@@ -105,8 +108,8 @@ public:
     /// declareParameters() — without reading any configuration: what
     /// `--defaults` and `--check` (runApp) and `thirdeye config` use.
     Schema declaredSchema();
-    const AppOptions& options() const;
-    Stats& stats();
+    const AppOptions& options() const; ///< the app.*, screen.* and output.* options read
+    Stats& stats();                    ///< per-stage timings (add your own stages)
     /// The last rendered frame as BGR (read back from the render target).
     const cv::Mat& lastOutput();
 
@@ -129,14 +132,14 @@ public:
     /// (camera() is safe while the frame size stays the same: the tracker
     /// rescales it only when the size changes).
     Tracker& tracker();
-    const CameraModel& camera() const;
+    const CameraModel& camera() const; ///< the tracker's camera, scaled to the frame
     /// The camera's OpenGL projection (tracker.near/far); pair with a
     /// marker's modelMatrix, inside imageViewport().
     glm::mat4 projection() const;
-    FrameSource& input();
-    Background& background();
-    GlContext& context();
-    const RenderOptions& renderOptions() const;
+    FrameSource& input();                       ///< the frame source (input.*)
+    Background& background();                   ///< draws the camera image (render.*)
+    GlContext& context();                       ///< the GL context (screen.*)
+    const RenderOptions& renderOptions() const; ///< the render.* options read
     /// Loads a shader honouring render.shaderdir (reloaded when it changes
     /// if you call reloadIfChanged(); the app does so for its own shaders).
     Shader loadShader(const std::string& vertex, const std::string& fragment,
@@ -164,11 +167,17 @@ protected:
     /// Called at the end of the run, with the GL context still current.
     virtual void shutdown() {}
 
+    /// A key no input handler used. The default: Esc/q quit, Space pauses,
+    /// n/p and the arrows step through seekable input, s takes a screenshot.
     virtual void onKey(Key key, KeyAction action, int mods);
+    ///@{
+    /// Mouse input no input handler used (window pixels, y down); the
+    /// defaults do nothing.
     virtual void onMouseButton(MouseButton /*button*/, bool /*pressed*/, double /*x*/,
                                double /*y*/) {}
     virtual void onMouseMove(double /*x*/, double /*y*/) {}
     virtual void onScroll(double /*dx*/, double /*dy*/) {}
+    ///@}
 
 private:
     void configure();

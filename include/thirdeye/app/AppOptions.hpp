@@ -19,24 +19,26 @@
 
 namespace te {
 
+/// Where the rendered frames go (output.*).
 struct OutputOptions {
-    std::filesystem::path video{}; // .mp4/.avi/.mkv written with cv::VideoWriter; empty = none
-    std::string codec = "mp4v";    // FOURCC for the video
-    double fps = 0;                // video frame rate; 0 = the input's (30 when unknown)
-    std::string images{};          // PNG sequence pattern with one %d (e.g. out/f%04d.png)
-    std::filesystem::path still{}; // PNG of the last frame, written at the end
-    std::filesystem::path screenshots = "screenshots"; // where the S key saves
+    std::filesystem::path video{}; ///< .mp4/.avi/.mkv written with cv::VideoWriter; empty = none
+    std::string codec = "mp4v";    ///< FOURCC for the video
+    double fps = 0;                ///< video frame rate; 0 = the input's (30 when unknown)
+    std::string images{};          ///< PNG sequence pattern with one %d (e.g. out/f%04d.png)
+    std::filesystem::path still{}; ///< PNG of the last frame, written at the end
+    std::filesystem::path screenshots = "screenshots"; ///< where the S key saves
 };
 
+/// How the app runs (app.*, screen.*, output.*).
 struct AppOptions {
-    ContextOptions context{}; // screen.* (mode, window, EGL)
-    OutputOptions output{};
-    std::string demo = "model";
-    std::int64_t frames = 0;  // stop after this many frames (0 = when the input ends)
-    double fpsLimit = 0;      // at most this many frames per second (0 = no limit)
-    bool finishStages = true; // glFinish after GL stages so GPU time is counted where it is spent
-    bool printStats = true;   // print the per-stage timing table at the end
-    bool pipeline = false;    // read and track the next frame on a worker while rendering
+    ContextOptions context{};   ///< screen.* (mode, window, EGL)
+    OutputOptions output{};     ///< output.*
+    std::string demo = "model"; ///< the demo `thirdeye run` starts (the `demo` key)
+    std::int64_t frames = 0;    ///< stop after this many frames (0 = when the input ends)
+    double fpsLimit = 0;        ///< at most this many frames per second (0 = no limit)
+    bool finishStages = true; ///< glFinish after GL stages so GPU time is counted where it is spent
+    bool printStats = true;   ///< print the per-stage timing table at the end
+    bool pipeline = false;    ///< read and track the next frame on a worker while rendering
 };
 
 class Binder;

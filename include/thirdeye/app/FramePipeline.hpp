@@ -26,16 +26,21 @@
 
 namespace te {
 
+/// Reads and tracks the next frames on a worker thread while the current
+/// one renders (app.pipeline; see the top of this file).
 class FramePipeline {
 public:
     /// One frame as the worker left it.
     struct Item {
-        Frame frame;
-        TrackingResult result;           // a copy of the tracker's result for this frame
-        glm::mat4 projection{1.0f};      // the tracker's projection for this frame
-        double inputMs = 0, trackMs = 0; // worker time reading, tracking
-        bool end = false;                // the source ended (or failed: error set)
-        std::string error;               // why the worker stopped, when it failed
+        Frame frame;                ///< the frame as the source delivered it
+        TrackingResult result;      ///< a copy of the tracker's result for this frame
+        glm::mat4 projection{1.0f}; ///< the tracker's projection for this frame
+        ///@{
+        /// Worker time reading, tracking, ms.
+        double inputMs = 0, trackMs = 0;
+        ///@}
+        bool end = false;  ///< the source ended (or failed: error set)
+        std::string error; ///< why the worker stopped, when it failed
     };
 
     /// Starts the worker. `depth` >= 1: frames it may have ready ahead.
@@ -56,12 +61,12 @@ private:
     FrameSource& m_source;
     Tracker& m_tracker;
     const std::int64_t m_depth;
-    std::vector<Item> m_slots; // ring of depth + 1: `depth` ahead plus the one held
+    std::vector<Item> m_slots; ///< ring of depth + 1: `depth` ahead plus the one held
     std::mutex m_mutex;
     std::condition_variable m_changed;
-    std::int64_t m_produced = 0, m_consumed = 0; // monotonic counts, guarded by m_mutex
+    std::int64_t m_produced = 0, m_consumed = 0; ///< monotonic counts, guarded by m_mutex
     bool m_stop = false, m_ended = false;
-    std::thread m_worker; // last: starts after everything above exists
+    std::thread m_worker; ///< last: starts after everything above exists
 };
 
 } // namespace te

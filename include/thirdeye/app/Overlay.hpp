@@ -19,13 +19,16 @@
 
 namespace te {
 
+/// How Overlay writes text.
 struct LabelStyle {
-    cv::Scalar color{255, 255, 255};     // text
-    cv::Scalar background{0, 0, 0, 160}; // box behind the text; alpha 0 = no box
-    double scale = 0.8;                  // cv::putText font scale
-    int thickness = 2;
+    cv::Scalar color{255, 255, 255};     ///< text
+    cv::Scalar background{0, 0, 0, 160}; ///< box behind the text; alpha 0 = no box
+    double scale = 0.8;                  ///< cv::putText font scale
+    int thickness = 2;                   ///< stroke width, px
 };
 
+/// 2D drawing on the frame before it is shown: labels, lines, marker
+/// outlines and axes.
 class Overlay {
 public:
     /// Draws on `image` (CV_8UC3 BGR); `camera` (optional) projects 3D axes.
@@ -35,6 +38,7 @@ public:
     void label(const std::string& text, cv::Point2f at, const LabelStyle& style = {});
     /// Text with its top-left corner at `at` (status lines, fps).
     void text(const std::string& text, cv::Point2f at, const LabelStyle& style = {});
+    /// A line from `a` to `b` (pixels; `color` BGR).
     void line(cv::Point2f a, cv::Point2f b, cv::Scalar color = {255, 0, 0}, int thickness = 2);
     /// The marker's quadrilateral, with a dot on its first (top-left) corner.
     void markerOutline(const MarkerInfo& marker, cv::Scalar color = {0, 255, 0}, int thickness = 2);
@@ -42,7 +46,7 @@ public:
     /// pose units (tracker.patternwidth units); needs the camera.
     void axes(const MarkerInfo& marker, double length, int thickness = 2);
 
-    cv::Mat& image() { return m_image; }
+    cv::Mat& image() { return m_image; } ///< the image drawn on
 
 private:
     cv::Mat& m_image;

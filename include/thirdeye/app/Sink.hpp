@@ -25,6 +25,7 @@ class VideoWriter;
 
 namespace te {
 
+/// Where rendered frames go besides the window (see the top of this file).
 class Sink {
 public:
     virtual ~Sink() = default;
@@ -36,6 +37,7 @@ public:
     virtual std::string describe() const = 0;
 };
 
+/// Writes the frames as a video file, renamed into place by close().
 class VideoSink final : public Sink {
 public:
     /// Checks at once that `file` can be written (creating its directory).
@@ -44,11 +46,11 @@ public:
     void write(const cv::Mat& bgr) override;
     void close() override;
     std::string describe() const override;
-    std::int64_t framesWritten() const { return m_frames; }
+    std::int64_t framesWritten() const { return m_frames; } ///< frames written so far
 
 private:
     std::filesystem::path m_file;
-    PendingFile m_pending; // the video is written under its temporary name
+    PendingFile m_pending; ///< the video is written under its temporary name
     double m_fps;
     std::string m_codec;
     std::unique_ptr<cv::VideoWriter> m_writer;
@@ -57,6 +59,7 @@ private:
     bool m_closed = false;
 };
 
+/// Writes each frame as a numbered PNG file.
 class ImageSequenceSink final : public Sink {
 public:
     /// `pattern` holds one printf integer field ("out/frame_%04d.png");

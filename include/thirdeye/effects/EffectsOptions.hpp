@@ -69,74 +69,78 @@ inline RefractionMode refractionModeFromString(const std::string& name) {
 
 /// The light that casts shadows (world coordinates, see above).
 struct ShadowLight {
-    LightType type = LightType::Directional;
+    LightType type = LightType::Directional; ///< directional (sun-like) or spot
     /// Directional: direction towards the light (normalised when used).
     glm::vec3 direction{-0.5f, 0.45f, 1.0f};
     /// Spot: where the light is and where it points, m.
     glm::vec3 position{-0.15f, -0.1f, 0.3f};
-    glm::vec3 target{0.0f, 0.0f, 0.0f};
-    float angle = 40.0f; // spot: half-angle of the cone, degrees
+    glm::vec3 target{0.0f, 0.0f, 0.0f}; ///< spot: the point it aims at, m
+    float angle = 40.0f;                ///< spot: half-angle of the cone, degrees
 };
 
+/// Shadows cast onto the real surface (shadow.*).
 struct ShadowOptions {
-    bool enabled = true;
-    ShadowLight light{};
+    bool enabled = true; ///< draw the shadow at all
+    ShadowLight light{}; ///< the light that casts it
     /// The shadow follows the direction estimated from the image (light.*):
     /// its azimuth comes from the estimate, its elevation stays the configured one.
     bool followEstimate = false;
-    int mapSize = 2048; // shadow map side, texels: a power of two, 512..4096
-    ShadowFilter filter = ShadowFilter::Poisson;
-    int pcfRadius = 1;                 // pcf: (2r+1)^2 taps
-    int poissonSamples = 16;           // poisson: taps from a Poisson disk
-    float poissonRadius = 0.004f;      // poisson: disk radius, m: the width of the soft edge
-    bool poissonRotate = true;         // rotate the disk per pixel (noise instead of banding)
-    float bias = 1.0f;                 // constant depth bias, texels
-    float slopeBias = 1.5f;            // extra bias x tan(angle of incidence), texels
-    float normalOffset = 1.0f;         // receiver moved along its normal, texels
-    glm::vec3 color{0.0f, 0.0f, 0.0f}; // shadow colour over the camera image
-    float opacity = 0.6f;              // shadow opacity (below 1: the table stays visible)
+    int mapSize = 2048; ///< shadow map side, texels: a power of two, 512..4096
+    ShadowFilter filter = ShadowFilter::Poisson; ///< how the shadow edge is softened
+    int pcfRadius = 1;                           ///< pcf: (2r+1)^2 taps
+    int poissonSamples = 16;                     ///< poisson: taps from a Poisson disk
+    float poissonRadius = 0.004f;      ///< poisson: disk radius, m: the width of the soft edge
+    bool poissonRotate = true;         ///< rotate the disk per pixel (noise instead of banding)
+    float bias = 1.0f;                 ///< constant depth bias, texels
+    float slopeBias = 1.5f;            ///< extra bias x tan(angle of incidence), texels
+    float normalOffset = 1.0f;         ///< receiver moved along its normal, texels
+    glm::vec3 color{0.0f, 0.0f, 0.0f}; ///< shadow colour over the camera image
+    float opacity = 0.6f;              ///< shadow opacity (below 1: the table stays visible)
     /// Shadow catcher: the invisible plane standing in for the real surface.
     bool catcherEnabled = true;
-    glm::vec2 catcherSize{0.5f, 0.4f};         // width (x) and depth (y), m
-    glm::vec3 catcherOffset{0.0f, 0.0f, 0.0f}; // centre relative to the marker, m
-    bool catcherFromBoard = false;             // take the size from the tracked board's extent
-    float catcherMargin = 0.0f;                // added around a board's extent, m
+    glm::vec2 catcherSize{0.5f, 0.4f};         ///< width (x) and depth (y), m
+    glm::vec3 catcherOffset{0.0f, 0.0f, 0.0f}; ///< centre relative to the marker, m
+    bool catcherFromBoard = false;             ///< take the size from the tracked board's extent
+    float catcherMargin = 0.0f;                ///< added around a board's extent, m
 };
 
+/// A transparent, refracting object (refraction.*).
 struct RefractionOptions {
-    RefractionMode mode = RefractionMode::Screen;
+    RefractionMode mode = RefractionMode::Screen; ///< what the refracted rays look up
     /// Ratio of indices of refraction n_outside / n_inside (GLSL refract()'s
     /// eta): 1 = no bending (invisible object), 0.75 water, 0.67 glass.
     float index = 0.67f;
     /// Screen mode: distance along the refracted ray to the surface seen
     /// through the object, m (how far the image shifts).
     float depth = 0.05f;
-    bool reflection = true;           // add the environment's reflection with a Fresnel mix
-    float reflectivity = 1.0f;        // scales the Fresnel reflectance (0..1)
-    glm::vec3 tint{1.0f, 1.0f, 1.0f}; // colour of the transparent material
-    int cubeSize = 256;               // environment cube face size, texels (power of two)
+    bool reflection = true;           ///< add the environment's reflection with a Fresnel mix
+    float reflectivity = 1.0f;        ///< scales the Fresnel reflectance (0..1)
+    glm::vec3 tint{1.0f, 1.0f, 1.0f}; ///< colour of the transparent material
+    int cubeSize = 256;               ///< environment cube face size, texels (power of two)
 };
 
+/// Light estimated from the camera image (light.*).
 struct LightEstimationOptions {
-    bool enabled = true;     // estimate from each frame (false: the fixed light below)
-    float ambient = 0.35f;   // base ambient intensity of the virtual light
-    float diffuse = 0.75f;   // base directional intensity
-    float smoothing = 0.5f;  // time constant of the exponential smoothing, s (0 = none)
-    float reference = 0.45f; // mean luma (0..1) at which the lighting is not scaled
-    float minScale = 0.1f;   // the intensity scale is clamped to minScale..maxScale
-    float maxScale = 2.0f;
-    int stride = 4;                 // sample every stride-th pixel in x and y
-    bool whiteBalance = true;       // tint the virtual light with the estimated illuminant colour
-    bool sphericalHarmonics = true; // ambient from second-order SH of the frame
-    float shStrength = 1.0f;        // weight of the SH ambient (0 = flat ambient)
-    int gridWidth = 32;             // thumbnail width the SH are computed from, px
-    int faceSize = 16;              // environment cube face size for the SH integral
+    bool enabled = true;            ///< estimate from each frame (false: the fixed light below)
+    float ambient = 0.35f;          ///< base ambient intensity of the virtual light
+    float diffuse = 0.75f;          ///< base directional intensity
+    float smoothing = 0.5f;         ///< time constant of the exponential smoothing, s (0 = none)
+    float reference = 0.45f;        ///< mean luma (0..1) at which the lighting is not scaled
+    float minScale = 0.1f;          ///< the intensity scale is clamped to minScale..maxScale
+    float maxScale = 2.0f;          ///< see minScale
+    int stride = 4;                 ///< sample every stride-th pixel in x and y
+    bool whiteBalance = true;       ///< tint the virtual light with the estimated illuminant colour
+    bool sphericalHarmonics = true; ///< ambient from second-order SH of the frame
+    float shStrength = 1.0f;        ///< weight of the SH ambient (0 = flat ambient)
+    int gridWidth = 32;             ///< thumbnail width the SH are computed from, px
+    int faceSize = 16;              ///< environment cube face size for the SH integral
 };
 
+/// All effect settings of a configuration.
 struct EffectsOptions {
-    ShadowOptions shadow{};
-    RefractionOptions refraction{};
-    LightEstimationOptions light{};
+    ShadowOptions shadow{};         ///< shadow.*
+    RefractionOptions refraction{}; ///< refraction.*
+    LightEstimationOptions light{}; ///< light.*
 };
 
 class Binder;

@@ -34,9 +34,11 @@
 
 namespace te {
 
+/// The camera image mapped onto the six faces of a cube around the viewer
+/// (see the top of this file).
 class EnvironmentFaces {
 public:
-    static constexpr int kFaces = 6;
+    static constexpr int kFaces = 6; ///< +x, -x, +y, -y, +z, -z (OpenGL's order)
 
     /// Prepares the maps for images of `imageSize` seen through `K` (pixels,
     /// OpenCV convention) and faces of `faceSize` texels. Does nothing when
@@ -46,10 +48,11 @@ public:
     /// 1 to 4 channels) of the configured size.
     void build(const cv::Mat& image);
 
+    /// Face `index` (0 .. kFaces - 1) of the last build().
     const cv::Mat& face(int index) const { return m_faces[static_cast<std::size_t>(index)]; }
-    const std::array<cv::Mat, kFaces>& faces() const { return m_faces; }
-    int faceSize() const { return m_faceSize; }
-    bool configured() const { return m_faceSize > 0; }
+    const std::array<cv::Mat, kFaces>& faces() const { return m_faces; } ///< all six, in order
+    int faceSize() const { return m_faceSize; }        ///< texels per side; 0 before configure()
+    bool configured() const { return m_faceSize > 0; } ///< configure() was called
 
     /// Where direction `dir` (OpenGL camera frame, any length) samples an
     /// image of `imageSize` seen through `K` (pixels, OpenCV convention).
@@ -64,9 +67,9 @@ private:
     cv::Matx33d m_K = cv::Matx33d::zeros();
     cv::Size m_imageSize;
     int m_faceSize = 0;
-    double m_scale = 1.0; // working image size / input image size
-    cv::Size m_workSize;  // the reduced image the maps sample
-    cv::Mat m_work;       // reduced copy of the input (when m_scale < 1)
+    double m_scale = 1.0; ///< working image size / input image size
+    cv::Size m_workSize;  ///< the reduced image the maps sample
+    cv::Mat m_work;       ///< reduced copy of the input (when m_scale < 1)
     std::array<cv::Mat, kFaces> m_mapX, m_mapY, m_faces;
 };
 

@@ -37,29 +37,30 @@
 
 namespace te {
 
+/// The light of the scene as estimated from the frames so far.
 struct LightEstimate {
-    bool valid = false;        // a frame has been seen
-    float frameLuma = 0;       // mean luma of the last frame, 0..1
-    float intensity = 0;       // smoothed mean luma, 0..1
-    float scale = 1;           // intensity / reference, clamped to minScale..maxScale
-    glm::vec3 meanColor{0.0f}; // smoothed mean RGB, 0..1
+    bool valid = false;        ///< a frame has been seen
+    float frameLuma = 0;       ///< mean luma of the last frame, 0..1
+    float intensity = 0;       ///< smoothed mean luma, 0..1
+    float scale = 1;           ///< intensity / reference, clamped to minScale..maxScale
+    glm::vec3 meanColor{0.0f}; ///< smoothed mean RGB, 0..1
     /// Smoothed illuminant colour with unit luma (multiply the virtual
     /// light by it to take on the scene's colour cast).
     glm::vec3 illuminant{1.0f};
-    double colorTemperature = 6504; // correlated colour temperature of meanColor, K
-    Sh9 sh{};                       // smoothed radiance SH, OpenGL camera frame
+    double colorTemperature = 6504; ///< correlated colour temperature of meanColor, K
+    Sh9 sh{};                       ///< smoothed radiance SH, OpenGL camera frame
     /// Towards the dominant light, OpenGL camera frame (x right, y up, z to the viewer).
     glm::vec3 direction{0.0f, 0.0f, 1.0f};
-    float directionality = 0; // 0 = uniform light .. 1 = a single light (confidence)
-    double time = 0;          // media time of the last frame, s
+    float directionality = 0; ///< 0 = uniform light .. 1 = a single light (confidence)
+    double time = 0;          ///< media time of the last frame, s
 };
 
 /// What shaders/effects/lit.frag needs from an estimate (see lightUniforms()).
 struct LightUniforms {
-    glm::vec3 ambient{0.35f};    // flat ambient colour
-    glm::vec3 lightColor{0.75f}; // directional light colour
-    bool useSh = false;
-    float shStrength = 1.0f;
+    glm::vec3 ambient{0.35f};    ///< flat ambient colour
+    glm::vec3 lightColor{0.75f}; ///< directional light colour
+    bool useSh = false;          ///< light the ambient term with `sh`, not the flat `ambient`
+    float shStrength = 1.0f;     ///< weight of the SH ambient (LightEstimationOptions::shStrength)
     /// Irradiance SH for the shader, OpenGL camera frame (evaluated with
     /// view-space normals): the estimate's coefficients times the cosine
     /// lobe's band factors, divided per channel by pi times the mean
@@ -68,8 +69,10 @@ struct LightUniforms {
     Sh9 sh{};
 };
 
+/// Estimates the scene's light from each camera frame (see the top of this file).
 class LightEstimator {
 public:
+    /// An estimator with no frame seen yet.
     explicit LightEstimator(const LightEstimationOptions& options = {});
 
     /// The camera the frames come from (for mapping them onto the sphere).
@@ -81,17 +84,21 @@ public:
     /// restarts the smoothing (a seek, or the first frame).
     const LightEstimate& update(const cv::Mat& pixels, PixelFormat format, cv::Size size,
                                 double time);
+    /// The same for a Frame (its pixels, format, size and media time).
     const LightEstimate& update(const Frame& frame) {
         return update(frame.pixels, frame.format, frame.size, frame.mediaTime);
     }
 
-    const LightEstimate& estimate() const { return m_estimate; }
-    const LightEstimationOptions& options() const { return m_options; }
+    const LightEstimate& estimate() const { return m_estimate; }        ///< of the last update()
+    const LightEstimationOptions& options() const { return m_options; } ///< as in use
+    /// Uses `options` from the next update() on (the smoothing continues).
     void setOptions(const LightEstimationOptions& options);
+    /// Forgets the estimate; the next frame starts afresh.
     void reset() { m_estimate = LightEstimate{}; }
 
     /// The frame's thumbnail (CV_32FC3, BGR 0..1) the SH came from.
     const cv::Mat& thumbnail() const { return m_thumb; }
+    /// The frame on the cube faces the SH were integrated over.
     const EnvironmentFaces& environment() const { return m_env; }
     /// Milliseconds the last update() took.
     double lastMilliseconds() const { return m_ms; }
@@ -107,10 +114,10 @@ private:
     cv::Size m_size;
     PixelFormat m_format = PixelFormat::BGR;
     cv::Size m_grid;
-    std::vector<int> m_colBlock, m_rowBlock; // sampled column / row -> thumbnail cell
-    std::vector<float> m_sums;               // per cell: 3 channels + count
+    std::vector<int> m_colBlock, m_rowBlock; ///< sampled column / row -> thumbnail cell
+    std::vector<float> m_sums;               ///< per cell: 3 channels + count
     cv::Mat m_thumb;
-    cv::Mat m_i420; // continuous copy of a non-continuous I420 frame
+    cv::Mat m_i420; ///< continuous copy of a non-continuous I420 frame
     EnvironmentFaces m_env;
     double m_ms = 0;
 };

@@ -19,14 +19,18 @@
 
 namespace te {
 
+/// Second-order spherical harmonics of an RGB function on the sphere: nine
+/// coefficients per channel (bands 0, 1, 2).
 struct Sh9 {
-    std::array<glm::vec3, 9> c{}; // RGB coefficients
+    std::array<glm::vec3, 9> c{}; ///< RGB coefficients
 
+    /// Adds `o` coefficient by coefficient.
     Sh9& operator+=(const Sh9& o) {
         for (std::size_t i = 0; i < c.size(); ++i)
             c[i] += o.c[i];
         return *this;
     }
+    /// Every coefficient times `s`.
     Sh9 operator*(float s) const {
         Sh9 r = *this;
         for (auto& v : r.c)

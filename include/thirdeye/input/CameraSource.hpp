@@ -17,24 +17,27 @@
 
 namespace te {
 
+/// Which camera and what to ask it for (input.camera*).
 struct CameraOptions {
-    int index = 0;
-    cv::Size size{1920, 1080}; // requested, px
-    double fps = 30;           // requested
-    double timeout = 2.0;      // seconds without a frame before it counts as stopped
-    OnError onError = OnError::Error;
+    int index = 0;                    ///< cv::VideoCapture index (0: the first camera)
+    cv::Size size{1920, 1080};        ///< requested, px
+    double fps = 30;                  ///< requested
+    double timeout = 2.0;             ///< seconds without a frame before it counts as stopped
+    OnError onError = OnError::Error; ///< what a bad frame does
 };
 
+/// A live camera through cv::VideoCapture, captured on its own thread.
 class CameraSource : public LiveSource {
 public:
+    /// Opens the camera; throws te::Error naming it when it cannot.
     explicit CameraSource(const CameraOptions& options);
     ~CameraSource() override;
 
     /// The size the driver delivers (may differ from the request).
     cv::Size actualSize() const { return m_actual; }
-    double actualFps() const { return m_actualFps; }
+    double actualFps() const { return m_actualFps; } ///< the rate the driver reports
 
-    struct Opened; // the device, opened before the capture thread starts
+    struct Opened; ///< the device, opened before the capture thread starts
 
 private:
     CameraSource(const CameraOptions& options, std::unique_ptr<Opened> opened);

@@ -51,18 +51,21 @@ cv::Size imageSizeOfStorage(PixelFormat format, cv::Size storage);
 
 /// What a synthetic frame was rendered from: the exact answer for the tracker.
 struct MarkerTruth {
-    int id = -1;
-    double size = 0; // side length of the black square, scene units (metres)
+    int id = -1;     ///< the marker's id in the scene's dictionary
+    double size = 0; ///< side length of the black square, scene units (metres)
     /// Marker → camera, OpenCV camera convention (x right, y down, z
     /// forward); marker coordinates as the tracker's: origin at the marker
     /// centre, marker in z = 0, x right, y up, z out of the marker.
     cv::Matx44d markerToCamera = cv::Matx44d::eye();
-    cv::Vec3d rvec, tvec; // the same pose as Rodrigues vector + translation
+    ///@{
+    /// The same pose as Rodrigues vector + translation.
+    cv::Vec3d rvec, tvec;
+    ///@}
     /// Image corners of the black square, distorted as in the image, in
     /// detectMarkers' order: top-left, top-right, bottom-right, bottom-left
     /// of the marker as printed ((-s/2, s/2), (s/2, s/2), (s/2, -s/2), (-s/2, -s/2)).
     std::array<cv::Point2f, 4> corners;
-    bool fullyVisible = false; // all four corners inside the image and not behind the camera
+    bool fullyVisible = false; ///< all four corners inside the image and not behind the camera
     /// Degrees between the marker's normal and the line from its centre to
     /// the camera (0 = seen head-on).
     double viewAngle = 0;
@@ -71,26 +74,30 @@ struct MarkerTruth {
     double apparentWidth = 0;
 };
 
+/// Everything a synthetic frame was rendered from.
 struct GroundTruth {
-    CameraIntrinsics camera;                        // intrinsics + distortion used to render
-    cv::Matx44d worldToCamera = cv::Matx44d::eye(); // the table/world frame → camera
-    std::vector<MarkerTruth> markers;               // every marker of the scene, visible or not
+    CameraIntrinsics camera;                        ///< intrinsics + distortion used to render
+    cv::Matx44d worldToCamera = cv::Matx44d::eye(); ///< the table/world frame → camera
+    std::vector<MarkerTruth> markers;               ///< every marker of the scene, visible or not
 };
 
+/// One image from a source, with where and when it came from (see the top
+/// of this file for the pixel layouts).
 struct Frame {
-    cv::Mat pixels;
-    PixelFormat format = PixelFormat::BGR;
-    cv::Size size;        // image size in pixels (not the storage size for YUV)
-    double timestamp = 0; // seconds, monotonic clock (te::nowSeconds())
+    cv::Mat pixels;                        ///< storage of `format` (see above)
+    PixelFormat format = PixelFormat::BGR; ///< how `pixels` are laid out
+    cv::Size size;                         ///< image size in pixels (not the storage size for YUV)
+    double timestamp = 0;                  ///< seconds, monotonic clock (te::nowSeconds())
     /// Seconds from the start of the stream: index / fps for files and
     /// synthetic scenes (repeatable run to run), capture time minus the
     /// first capture for live sources.
     double mediaTime = 0;
-    std::int64_t index = 0; // position in the source (image index, video frame number)
-    std::string origin;     // file name, "camera 0", "synthetic" — for messages
-    std::optional<GroundTruth> truth;
+    std::int64_t index = 0;           ///< position in the source (image index, video frame number)
+    std::string origin;               ///< file name, "camera 0", "synthetic" — for messages
+    std::optional<GroundTruth> truth; ///< synthetic frames: what they show exactly
 
-    bool empty() const { return pixels.empty(); }
+    bool empty() const { return pixels.empty(); } ///< no image (end of stream, dropped)
+    /// A deep copy (own pixels).
     Frame clone() const {
         Frame f = *this;
         f.pixels = pixels.clone();

@@ -24,6 +24,8 @@
 
 namespace te {
 
+/// A one-frame mailbox between a capture thread and its reader: the newest
+/// frame wins (see the top of this file).
 class FrameMailbox {
 public:
     /// Swaps the complete `frame` in; `frame` receives reusable buffers (or
@@ -33,14 +35,14 @@ public:
     /// take and swaps it into `frame`. False on timeout, or when the mailbox
     /// is closed and holds no new frame.
     bool take(Frame& frame, double timeoutSeconds);
-    bool tryTake(Frame& frame) { return take(frame, 0.0); }
+    bool tryTake(Frame& frame) { return take(frame, 0.0); } ///< take() without waiting
 
     /// Wakes every waiting take(); later publishes are refused.
     void close();
-    bool closed() const;
+    bool closed() const; ///< close() was called
     /// Frames published / replaced before anyone took them.
     std::uint64_t published() const;
-    std::uint64_t dropped() const;
+    std::uint64_t dropped() const; ///< see published()
 
 private:
     mutable std::mutex m_mutex;

@@ -30,6 +30,7 @@
 
 namespace te {
 
+/// Where a source stands: delivering, at its end, or stopped by an error.
 enum class SourceState { Running, Ended, Failed };
 /// What a source does with bad input: stop with a te::Error, or warn and go on.
 enum class OnError { Error, Skip };
@@ -48,16 +49,18 @@ struct EnumNames<OnError> {
                                                   {OnError::Skip, "skip"}};
 };
 
+/// What a source is, for messages, the UI and the pipeline.
 struct SourceInfo {
-    std::string mode;             // "camera", "video", "image", "synthetic", ...
-    std::string name;             // file, "camera 0", "synthetic": for messages and the UI
-    cv::Size size;                // frame size (of the last frame for image lists)
-    double fps = 0;               // frames per second; 0 when unknown
-    std::int64_t frameCount = -1; // frames in the stream; -1 when unknown or endless
-    bool live = false;            // frames arrive in real time and are dropped if not read
-    bool seekable = false;        // seek(), next() and previous() work
+    std::string mode;             ///< "camera", "video", "image", "synthetic", ...
+    std::string name;             ///< file, "camera 0", "synthetic": for messages and the UI
+    cv::Size size;                ///< frame size (of the last frame for image lists)
+    double fps = 0;               ///< frames per second; 0 when unknown
+    std::int64_t frameCount = -1; ///< frames in the stream; -1 when unknown or endless
+    bool live = false;            ///< frames arrive in real time and are dropped if not read
+    bool seekable = false;        ///< seek(), next() and previous() work
 };
 
+/// Where frames come from (see the top of this file).
 class FrameSource {
 public:
     virtual ~FrameSource();
@@ -65,8 +68,8 @@ public:
     /// The next frame; false at the end (see state()).
     bool read(Frame& frame);
 
-    virtual SourceInfo info() const = 0;
-    SourceState state() const { return m_state; }
+    virtual SourceInfo info() const = 0;          ///< what the source is
+    SourceState state() const { return m_state; } ///< running, ended or failed
     /// Why the source failed (state() == Failed), else empty.
     const std::string& error() const { return m_error; }
     /// Index of the frame the next read() delivers.
@@ -78,13 +81,16 @@ public:
     /// The frame after / before the one last delivered (wrapping around at
     /// the ends when the length is known) — switches images at run time.
     void next() { step(+1); }
-    void previous() { step(-1); }
+    void previous() { step(-1); } ///< see next()
 
     /// Frames are converted to `format` after reading (nullopt: as decoded).
     void setOutputFormat(std::optional<PixelFormat> format) { m_outputFormat = format; }
-    std::optional<PixelFormat> outputFormat() const { return m_outputFormat; }
+    std::optional<PixelFormat> outputFormat() const {
+        return m_outputFormat;
+    } ///< see setOutputFormat()
+    /// What bad input does: throw, or warn and skip it.
     void setOnError(OnError policy) { m_onError = policy; }
-    OnError onError() const { return m_onError; }
+    OnError onError() const { return m_onError; } ///< see setOnError()
     /// Frames delivered so far.
     std::int64_t delivered() const { return m_delivered; }
 
@@ -93,8 +99,9 @@ protected:
     /// calling end() or fail().
     virtual bool readFrame(Frame& frame) = 0;
 
-    void end() { m_state = SourceState::Ended; }
-    void fail(std::string why);
+    void end() { m_state = SourceState::Ended; } ///< marks the stream as ended
+    void fail(std::string why);                  ///< marks the source as failed, `why` for error()
+    /// Running again (after a seek).
     void resume() {
         m_state = SourceState::Running;
         m_error.clear();
@@ -112,7 +119,7 @@ private:
     OnError m_onError = OnError::Error;
     std::int64_t m_delivered = 0;
     std::int64_t m_lastIndex = -1;
-    Frame m_decoded; // scratch for the format conversion
+    Frame m_decoded; ///< scratch for the format conversion
 };
 
 } // namespace te

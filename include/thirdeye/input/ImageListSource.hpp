@@ -18,14 +18,16 @@
 
 namespace te {
 
+/// An image list's files and how they are played.
 struct ImageListOptions {
-    std::vector<std::string> files;
-    bool loop = false;   // after the last image, start again (else the stream ends)
-    bool repeat = false; // deliver the current image until switched
-    double fps = 30;     // nominal rate for mediaTime (images have none)
-    OnError onError = OnError::Error;
+    std::vector<std::string> files;   ///< in order
+    bool loop = false;                ///< after the last image, start again (else the stream ends)
+    bool repeat = false;              ///< deliver the current image until switched
+    double fps = 30;                  ///< nominal rate for mediaTime (images have none)
+    OnError onError = OnError::Error; ///< what an unreadable file does
 };
 
+/// Image files as a stream of frames, one per file (or repeated).
 class ImageListSource : public FrameSource {
 public:
     /// Throws te::Error for an empty list or a missing file (OnError::Error),
@@ -35,7 +37,7 @@ public:
     SourceInfo info() const override;
     std::int64_t position() const override { return m_position; }
     void seek(std::int64_t index) override;
-    const std::vector<std::string>& files() const { return m_files; }
+    const std::vector<std::string>& files() const { return m_files; } ///< the files played
 
 protected:
     bool readFrame(Frame& frame) override;

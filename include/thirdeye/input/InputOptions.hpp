@@ -29,23 +29,25 @@ namespace te {
 class Schema;
 class ParameterList;
 
+/// Every input setting (the `input` group); makeFrameSource() builds the source.
 struct InputOptions {
+    /// Where frames come from.
     enum class Mode { Camera, Video, Image, Synthetic };
-    Mode mode = Mode::Synthetic;
-    int cameraIndex = 0;
-    cv::Size size{1920, 1080}; // camera: requested; synthetic: rendered; files: as stored
-    double fps = 30;           // camera: requested; synthetic and images: nominal rate
-    std::string videoFile;
-    std::vector<std::string> imageList;
-    bool loop = false; // files and synthetic: start again at the end
-    OnError onError = OnError::Error;
+    Mode mode = Mode::Synthetic; ///< the kind of source
+    int cameraIndex = 0;         ///< camera: cv::VideoCapture index
+    cv::Size size{1920, 1080};   ///< camera: requested; synthetic: rendered; files: as stored
+    double fps = 30;             ///< camera: requested; synthetic and images: nominal rate
+    std::string videoFile;       ///< video: the file played
+    std::vector<std::string> imageList; ///< image: the files shown, in order
+    bool loop = false;                  ///< files and synthetic: start again at the end
+    OnError onError = OnError::Error;   ///< bad input: stop with an error, or warn and skip
     /// Frames are delivered in this format (converted from what was decoded).
     PixelFormat pixelFormat = PixelFormat::BGR;
-    bool prefetch = false;            // files and synthetic: read the next frame on a thread
-    bool imageRepeat = false;         // image: repeat the current image until switched
-    double cameraTimeout = 2;         // camera: seconds without a frame before it counts as stopped
-    std::int64_t syntheticFrames = 0; // synthetic: frames in the stream (0 = endless)
-    SyntheticOptions synthetic;       // size, fps and pixelFormat are taken from above
+    bool prefetch = false;    ///< files and synthetic: read the next frame on a thread
+    bool imageRepeat = false; ///< image: repeat the current image until switched
+    double cameraTimeout = 2; ///< camera: seconds without a frame before it counts as stopped
+    std::int64_t syntheticFrames = 0; ///< synthetic: frames in the stream (0 = endless)
+    SyntheticOptions synthetic;       ///< size, fps and pixelFormat are taken from above
 };
 
 template <>

@@ -24,6 +24,7 @@
 
 namespace te {
 
+/// Blocking frame capture from a device, run on LiveSource's thread.
 class FrameGrabber {
 public:
     virtual ~FrameGrabber() = default;
@@ -33,16 +34,20 @@ public:
     virtual std::string lastError() const { return "the device stopped delivering frames"; }
 };
 
+/// How a LiveSource names itself and when it gives up.
 struct LiveOptions {
-    std::string name = "live source"; // "camera 0": names it in messages
-    std::string mode = "camera";      // SourceInfo::mode
-    double timeout = 2.0;             // seconds without a frame before read() fails
-    double fps = 0;                   // nominal rate for SourceInfo (0 = unknown)
-    OnError onError = OnError::Error;
+    std::string name = "live source"; ///< "camera 0": names it in messages
+    std::string mode = "camera";      ///< SourceInfo::mode
+    double timeout = 2.0;             ///< seconds without a frame before read() fails
+    double fps = 0;                   ///< nominal rate for SourceInfo (0 = unknown)
+    OnError onError = OnError::Error; ///< what a bad frame does
 };
 
+/// A live source: grabs frames on its own thread; read() takes the newest
+/// and stale ones are dropped.
 class LiveSource : public FrameSource {
 public:
+    /// Starts the capture thread around `grabber`.
     LiveSource(std::unique_ptr<FrameGrabber> grabber, LiveOptions options);
     ~LiveSource() override;
 
@@ -65,7 +70,7 @@ private:
     FrameMailbox m_mailbox;
     std::atomic<bool> m_stop{false};
     std::atomic<std::int64_t> m_captured{0};
-    mutable std::mutex m_mutex; // guards m_threadError, m_size
+    mutable std::mutex m_mutex; ///< guards m_threadError, m_size
     std::string m_threadError;
     cv::Size m_size;
     double m_start = -1;

@@ -29,6 +29,7 @@ namespace detail {
 class ThreadPool;
 }
 
+/// Pixel format conversion split into bands over a small thread pool.
 class ParallelConverter {
 public:
     /// `threads`: how many threads convert a frame, the caller included
@@ -39,7 +40,7 @@ public:
     ParallelConverter(const ParallelConverter&) = delete;
     ParallelConverter& operator=(const ParallelConverter&) = delete;
 
-    int threads() const { return m_threads; }
+    int threads() const { return m_threads; } ///< threads converting, the caller included
 
     /// Converts src into dst; returns when every band is done.
     void convert(const Frame& src, PixelFormat to, Frame& dst);

@@ -18,33 +18,36 @@
 
 namespace te {
 
+/// Reads the next frame of another source on a thread while the current
+/// one is used (input.prefetch); delivers exactly what `inner` would.
 class PrefetchSource : public FrameSource {
 public:
+    /// Wraps `inner` (owned).
     explicit PrefetchSource(std::unique_ptr<FrameSource> inner);
     ~PrefetchSource() override;
 
     SourceInfo info() const override;
     std::int64_t position() const override;
     void seek(std::int64_t index) override;
-    FrameSource& inner() { return *m_inner; }
+    FrameSource& inner() { return *m_inner; } ///< the wrapped source
 
 protected:
     bool readFrame(Frame& frame) override;
 
 private:
     void workerLoop();
-    void request();        // starts reading the next frame (worker idle)
-    void waitIdle() const; // waits for the read in flight
+    void request();        ///< starts reading the next frame (worker idle)
+    void waitIdle() const; ///< waits for the read in flight
 
     std::unique_ptr<FrameSource> m_inner;
     mutable std::mutex m_mutex;
     mutable std::condition_variable m_cv;
-    bool m_requested = false; // a read was asked for ...
-    bool m_busy = false;      // ... and has not finished
+    bool m_requested = false; ///< a read was asked for ...
+    bool m_busy = false;      ///< ... and has not finished
     bool m_stop = false;
-    bool m_ok = false; // result of the last finished read
+    bool m_ok = false; ///< result of the last finished read
     std::exception_ptr m_error;
-    std::int64_t m_position = 0; // position of the frame being prefetched
+    std::int64_t m_position = 0; ///< position of the frame being prefetched
     Frame m_next;
     std::thread m_thread;
 };

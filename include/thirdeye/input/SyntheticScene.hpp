@@ -47,26 +47,39 @@ namespace te {
 
 /// Where the camera is for frame i. Angles in degrees, distances in metres.
 struct SyntheticTrajectory {
+    /// How the camera moves from frame to frame.
     enum class Mode {
-        Static, // fixed at distance/elevation/azimuth/roll
-        Orbit,  // around the table centre: azimuth sweeps azimuthMin..Max and
-                // back, elevation swings elevationMin..Max, every `period` frames
-        Sweep,  // an independent random view per frame of one marker (marker
-                // i % count): viewing angle in angleMin..Max, apparent width in
-                // widthMin..Max px, random roll and image position, the marker
-                // fully inside the image with `margin` px to spare
+        Static, ///< fixed at distance/elevation/azimuth/roll
+        Orbit,  ///< around the table centre: azimuth sweeps azimuthMin..Max and
+                ///< back, elevation swings elevationMin..Max, every `period` frames
+        Sweep,  ///< an independent random view per frame of one marker (marker
+                ///< i % count): viewing angle in angleMin..Max, apparent width in
+                ///< widthMin..Max px, random roll and image position, the marker
+                ///< fully inside the image with `margin` px to spare
     };
-    Mode mode = Mode::Orbit;
-    double distance = 0.45; // static/orbit: camera to table centre, m
-    double elevation = 55;  // static: above the table plane (90 = looking straight down)
-    double azimuth = -90;   // static: around the table normal; -90 = front view, markers upright
-    double roll = 0;        // static/orbit: about the optical axis
-    double azimuthMin = -125, azimuthMax = -55;  // orbit
-    double elevationMin = 45, elevationMax = 65; // orbit
-    int period = 240;                     // orbit: frames for one sweep there and back (>= 2)
-    double angleMin = 10, angleMax = 60;  // sweep: degrees between marker normal and view ray
-    double widthMin = 60, widthMax = 400; // sweep: fx * markerSize / distance, px
-    double margin = 16; // sweep: px between the marker's corners and the image border
+    Mode mode = Mode::Orbit; ///< see Mode
+    double distance = 0.45;  ///< static/orbit: camera to table centre, m
+    double elevation = 55;   ///< static: above the table plane (90 = looking straight down)
+    double azimuth = -90;    ///< static: around the table normal; -90 = front view, markers upright
+    double roll = 0;         ///< static/orbit: about the optical axis
+    ///@{
+    /// Orbit: the azimuth range swept.
+    double azimuthMin = -125, azimuthMax = -55;
+    ///@}
+    ///@{
+    /// Orbit: the elevation range swung.
+    double elevationMin = 45, elevationMax = 65;
+    ///@}
+    int period = 240; ///< orbit: frames for one sweep there and back (>= 2)
+    ///@{
+    /// Sweep: degrees between the marker's normal and the view ray.
+    double angleMin = 10, angleMax = 60;
+    ///@}
+    ///@{
+    /// Sweep: apparent marker width, fx * markerSize / distance, px.
+    double widthMin = 60, widthMax = 400;
+    ///@}
+    double margin = 16; ///< sweep: px between the marker's corners and the image border
 };
 
 template <>
@@ -80,48 +93,60 @@ struct EnumNames<SyntheticTrajectory::Mode> {
 
 /// Image degradations; each is off at 0.
 struct SyntheticDegradations {
-    double noise = 2.0;         // Gaussian noise sigma, grey levels
-    double motionBlur = 0;      // linear motion blur length, px
-    double motionBlurAngle = 0; // its direction, degrees from the image x axis
-    double defocus = 0;         // defocus (disk) blur radius, px
-    double exposure = 0;        // exposure change, EV stops (+1 = twice as bright)
-    double gradient = 0.25;     // lighting gradient: gain from 1-g to 1+g across the image
-    double gradientAngle = 30;  // direction the light increases, degrees from the x axis
-    int jpegQuality = 0;        // JPEG round trip at this quality (1..100)
+    double noise = 2.0;         ///< Gaussian noise sigma, grey levels
+    double motionBlur = 0;      ///< linear motion blur length, px
+    double motionBlurAngle = 0; ///< its direction, degrees from the image x axis
+    double defocus = 0;         ///< defocus (disk) blur radius, px
+    double exposure = 0;        ///< exposure change, EV stops (+1 = twice as bright)
+    double gradient = 0.25;     ///< lighting gradient: gain from 1-g to 1+g across the image
+    double gradientAngle = 30;  ///< direction the light increases, degrees from the x axis
+    int jpegQuality = 0;        ///< JPEG round trip at this quality (1..100)
 };
 
+/// The synthetic scene: image, markers, table, camera, trajectory and
+/// degradations (input.synthetic.*, input.size, input.fps).
 struct SyntheticOptions {
-    cv::Size size{1920, 1080};                  // image size, px
-    PixelFormat pixelFormat = PixelFormat::BGR; // format of the frames produced
-    std::uint64_t seed = 1;                     // texture, noise and sweep poses
-    double fps = 30;                            // media time of frame i is i / fps
+    cv::Size size{1920, 1080};                  ///< image size, px
+    PixelFormat pixelFormat = PixelFormat::BGR; ///< format of the frames produced
+    std::uint64_t seed = 1;                     ///< texture, noise and sweep poses
+    double fps = 30;                            ///< media time of frame i is i / fps
 
     // Markers.
-    std::string dictionary = "DICT_6X6_250"; // te::arucoDictionary() name
-    std::vector<int> ids{0, 1};
-    double markerSize = 0.05; // side of the black square, m
-    double quietZone = 0.25;  // white margin on each side, fraction of markerSize
+    std::string dictionary = "DICT_6X6_250"; ///< te::arucoDictionary() name
+    std::vector<int> ids{0, 1};              ///< marker ids on the table, in layout order
+    double markerSize = 0.05;                ///< side of the black square, m
+    double quietZone = 0.25;                 ///< white margin on each side, fraction of markerSize
+    ///@{
+    /// Where the markers lie: Grid, rows centred on the table; Positions, as
+    /// listed in `positions`.
     enum class Layout { Grid, Positions } layout = Layout::Grid;
-    int columns = 0;               // grid: markers per row (0 = ceil(sqrt(count)))
-    double spacing = 0;            // grid: centre-to-centre distance, m (0 = 1.5 x paper width)
-    std::vector<double> positions; // positions: x, y (m), rotation (deg) per marker
+    ///@}
+    int columns = 0;               ///< grid: markers per row (0 = ceil(sqrt(count)))
+    double spacing = 0;            ///< grid: centre-to-centre distance, m (0 = 1.5 x paper width)
+    std::vector<double> positions; ///< positions: x, y (m), rotation (deg) per marker
 
     // Table.
-    double tableWidth = 0.9, tableHeight = 0.6; // m (along world x, y)
+    ///@{
+    /// Table size, m (along world x, y).
+    double tableWidth = 0.9, tableHeight = 0.6;
+    ///@}
+    ///@{
+    /// The table's surface: procedural wood or plain grey.
     enum class Texture { Wood, Plain } texture = Texture::Wood;
+    ///@}
 
     // Camera: `intrinsics` if set, else `calibrationFile` if set, else a
     // pinhole with horizontal field of view `fov`. Intrinsics for another
     // image size are scaled to `size`. `distortion` (k1 k2 p1 p2 [k3 [k4 k5
     // k6]]), when not empty, replaces the distortion of any of them.
-    double fov = 60; // degrees
-    std::string calibrationFile;
-    std::optional<CameraIntrinsics> intrinsics;
-    std::vector<double> distortion;
+    double fov = 60;                            ///< degrees
+    std::string calibrationFile;                ///< OpenCV camera file (see above)
+    std::optional<CameraIntrinsics> intrinsics; ///< exact intrinsics (see above)
+    std::vector<double> distortion;             ///< replaces the distortion (see above)
 
-    SyntheticTrajectory trajectory;
-    int supersample = 2; // marker samples per pixel along each axis (1..4)
-    SyntheticDegradations degrade;
+    SyntheticTrajectory trajectory; ///< how the camera moves
+    int supersample = 2;            ///< marker samples per pixel along each axis (1..4)
+    SyntheticDegradations degrade;  ///< noise, blur, exposure, JPEG
 };
 
 template <>
@@ -138,18 +163,20 @@ struct EnumNames<SyntheticOptions::Texture> {
         {SyntheticOptions::Texture::Wood, "wood"}, {SyntheticOptions::Texture::Plain, "plain"}};
 };
 
+/// Renders the synthetic scene on the CPU with its exact ground truth (see
+/// the top of this file).
 class SyntheticScene {
 public:
     /// Validates the options (te::Error naming the input.synthetic key),
     /// builds the textures and the per-pixel rays.
     explicit SyntheticScene(SyntheticOptions options);
     ~SyntheticScene();
-    SyntheticScene(SyntheticScene&&) noexcept;
-    SyntheticScene& operator=(SyntheticScene&&) noexcept;
+    SyntheticScene(SyntheticScene&&) noexcept;            ///< moves the textures and buffers
+    SyntheticScene& operator=(SyntheticScene&&) noexcept; ///< moves the textures and buffers
 
-    const SyntheticOptions& options() const;
-    const CameraIntrinsics& camera() const;
-    int markerCount() const;
+    const SyntheticOptions& options() const; ///< validated
+    const CameraIntrinsics& camera() const;  ///< the camera the frames are rendered with
+    int markerCount() const;                 ///< markers on the table
     /// Marker i's pose on the table (marker -> world).
     const cv::Matx44d& markerToWorld(int i) const;
 
@@ -167,9 +194,12 @@ public:
     /// Milliseconds the stages of the last render took (geometry, table,
     /// markers, degradations, output conversion), for benchmarks.
     struct Timings {
+        ///@{
+        /// ms per stage, and in all.
         double table = 0, markers = 0, degrade = 0, output = 0, total = 0;
+        ///@}
     };
-    Timings lastTimings() const;
+    Timings lastTimings() const; ///< of the last render()
 
 private:
     struct Impl;

@@ -12,6 +12,7 @@
 
 namespace te {
 
+/// The synthetic scene as a frame source (input.mode = synthetic).
 class SyntheticSource : public FrameSource {
 public:
     /// `frames`: length of the stream (0 = endless); `loop`: start again after it.
@@ -20,7 +21,7 @@ public:
     SourceInfo info() const override;
     std::int64_t position() const override { return m_position; }
     void seek(std::int64_t index) override;
-    SyntheticScene& scene() { return m_scene; }
+    SyntheticScene& scene() { return m_scene; } ///< the scene it renders
 
 protected:
     bool readFrame(Frame& frame) override;

@@ -23,14 +23,17 @@ class VideoCapture;
 
 namespace te {
 
+/// The video file to play and how.
 struct VideoOptions {
-    std::string file;
-    bool loop = false; // after the last frame, start again (else the stream ends)
-    OnError onError = OnError::Error;
+    std::string file;                 ///< any format FFmpeg reads
+    bool loop = false;                ///< after the last frame, start again (else the stream ends)
+    OnError onError = OnError::Error; ///< what a bad frame does
 };
 
+/// A video file through cv::VideoCapture (FFmpeg).
 class VideoSource : public FrameSource {
 public:
+    /// Opens the file; throws te::Error naming it when it cannot be played.
     explicit VideoSource(VideoOptions options);
     ~VideoSource() override;
 
@@ -51,7 +54,7 @@ private:
     std::int64_t m_reportedFrames = -1;
     std::int64_t m_position = 0;
     cv::Size m_size;
-    bool m_havePending = false; // the first frame, read when opening
+    bool m_havePending = false; ///< the first frame, read when opening
     cv::Mat m_pending;
     bool m_warnedShort = false;
 };

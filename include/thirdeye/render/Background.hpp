@@ -62,9 +62,10 @@ inline BackgroundPath backgroundPathFromString(const std::string& name) {
     return fromString<BackgroundPath>(name);
 }
 
+/// How the camera image is drawn behind the scene (render.*).
 struct BackgroundOptions {
-    FitMode fit = FitMode::Fit;
-    BackgroundPath path = BackgroundPath::Auto;
+    FitMode fit = FitMode::Fit;                 ///< how the image fills the target
+    BackgroundPath path = BackgroundPath::Auto; ///< glBlitFramebuffer, a shader, or chosen
     /// Shader path: bilinear sampling (true) or nearest texel (texelFetch,
     /// cheaper on software renderers, exact at 1:1 scale).
     bool linear = true;
@@ -75,8 +76,10 @@ struct BackgroundOptions {
     ShaderLoadOptions shaders{};
 };
 
+/// Draws the camera frame behind the virtual content (see the top of this file).
 class Background {
 public:
+    /// Creates the GL objects (needs a current context).
     explicit Background(const BackgroundOptions& options = {});
     ~Background();
     // Not movable: hold it in a std::unique_ptr or std::optional.
@@ -87,13 +90,15 @@ public:
     /// layout (YUV: one CV_8UC1 Mat of width x height*3/2; YUYV: CV_8UC2).
     /// Throws te::Error for a Mat that does not fit the format.
     void upload(const cv::Mat& pixels, PixelFormat format);
-    void upload(const Frame& frame) { upload(frame.pixels, frame.format); }
+    void upload(const Frame& frame) {
+        upload(frame.pixels, frame.format);
+    } ///< upload(pixels, format)
 
     /// Undistorts while drawing with maps from cv::initUndistortRectifyMap
     /// (CV_32FC1 x and y maps, or one CV_32FC2 map and an empty second),
     /// of the image size. Empty maps switch undistortion off.
     void setUndistortion(const cv::Mat& map1, const cv::Mat& map2 = cv::Mat());
-    bool undistorting() const { return !m_map.empty(); }
+    bool undistorting() const { return !m_map.empty(); } ///< maps are set
 
     /// Draws the last uploaded frame into the bound framebuffer of
     /// `targetSize` (`targetSamples` > 0 for an MSAA target). Leaves the
@@ -102,24 +107,28 @@ public:
 
     /// Where the image lands in a target of `targetSize` (GL convention).
     Viewport imageViewport(cv::Size targetSize) const;
+    /// Where an image of `image` lands in `target` with `mode` (GL convention).
     static Viewport fitRect(cv::Size image, cv::Size target, FitMode mode);
 
-    cv::Size imageSize() const { return m_size; }
-    PixelFormat format() const { return m_format; }
-    bool empty() const { return m_size.area() == 0; }
+    cv::Size imageSize() const { return m_size; }     ///< of the last upload
+    PixelFormat format() const { return m_format; }   ///< of the last upload
+    bool empty() const { return m_size.area() == 0; } ///< nothing uploaded yet
     /// The path the last draw took (Blit or Shader).
     BackgroundPath lastPath() const { return m_lastPath; }
-    const BackgroundOptions& options() const { return m_options; }
-    void setFit(FitMode fit) { m_options.fit = fit; }
+    const BackgroundOptions& options() const { return m_options; } ///< as in use
+    void setFit(FitMode fit) { m_options.fit = fit; }              ///< from the next draw
     /// Rebuilds shader-path programs whose files changed (render.shaderdir).
     void reloadShaders();
 
     /// Milliseconds the last upload() spent converting on the CPU and
     /// handing pixels to GL (submission time; use gl::finish() for GPU time).
     struct Timing {
+        ///@{
+        /// ms converting, ms handing pixels to GL.
         double conversion = 0, upload = 0;
+        ///@}
     };
-    const Timing& lastTiming() const { return m_timing; }
+    const Timing& lastTiming() const { return m_timing; } ///< of the last upload()
 
 private:
     bool canBlit(int targetSamples) const;
@@ -131,15 +140,15 @@ private:
     BackgroundOptions m_options;
     cv::Size m_size;
     PixelFormat m_format = PixelFormat::BGR;
-    cv::Mat m_pixels; // the last frame (shared, not copied)
-    cv::Mat m_rgba;   // CPU conversion buffer
+    cv::Mat m_pixels; ///< the last frame (shared, not copied)
+    cv::Mat m_rgba;   ///< CPU conversion buffer
     cv::Mat m_rgbaFlipped;
-    Texture m_planes[3]; // RGBA or Y, UV (or U), V
+    Texture m_planes[3]; ///< RGBA or Y, UV (or U), V
     TextureStreamer m_streamers[3]{TextureStreamer(2), TextureStreamer(2), TextureStreamer(2)};
-    Texture m_blitTexture; // RGBA, flipped rows
+    Texture m_blitTexture; ///< RGBA, flipped rows
     bool m_blitReady = false;
     bool m_shaderReady = false;
-    Texture m_map; // RG32F undistortion map
+    Texture m_map; ///< RG32F undistortion map
     std::map<std::string, Shader> m_programs;
     unsigned m_vao = 0, m_readFbo = 0;
     BackgroundPath m_lastPath = BackgroundPath::Auto;

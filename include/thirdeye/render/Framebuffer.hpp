@@ -23,14 +23,16 @@
 
 namespace te {
 
+/// A framebuffer's depth: none, a renderbuffer, or a texture to sample (shadow maps).
 enum class DepthAttachment { None, Renderbuffer, Texture };
 
+/// What a Framebuffer is made of.
 struct FramebufferOptions {
-    cv::Size size{1280, 720};
+    cv::Size size{1280, 720}; ///< pixels
     /// Colour attachment format; nullopt for a depth-only target.
     std::optional<TextureFormat> color = TextureFormat::RGBA8;
-    DepthAttachment depth = DepthAttachment::Renderbuffer;
-    TextureFormat depthFormat = TextureFormat::Depth24;
+    DepthAttachment depth = DepthAttachment::Renderbuffer; ///< see DepthAttachment
+    TextureFormat depthFormat = TextureFormat::Depth24;    ///< Depth24 or Depth32F
     /// MSAA samples (0 = none). A multisampled target keeps renderbuffers and
     /// resolves into textures when read, blitted or sampled (resolve()).
     int samples = 0;
@@ -38,12 +40,17 @@ struct FramebufferOptions {
     TextureOptions textureOptions{};
 };
 
+/// An off-screen render target, RAII (see the top of this file).
 class Framebuffer {
 public:
+    /// Creates it; throws te::Error when GL reports it incomplete.
     explicit Framebuffer(const FramebufferOptions& options);
     ~Framebuffer();
+    ///@{
+    /// Takes over `other`'s GL objects (`other` is left empty).
     Framebuffer(Framebuffer&& other) noexcept;
     Framebuffer& operator=(Framebuffer&& other) noexcept;
+    ///@}
     Framebuffer(const Framebuffer&) = delete;
     Framebuffer& operator=(const Framebuffer&) = delete;
 
@@ -52,8 +59,8 @@ public:
     /// Binds the window's framebuffer (or nothing, headless).
     static void bindDefault();
 
-    cv::Size size() const { return m_options.size; }
-    int samples() const { return m_options.samples; }
+    cv::Size size() const { return m_options.size; }  ///< pixels
+    int samples() const { return m_options.samples; } ///< MSAA samples, 0: none
     /// The colour texture (resolved first for MSAA targets: call resolve()).
     const Texture& colorTexture() const;
     /// The depth texture (DepthAttachment::Texture only).
@@ -76,7 +83,7 @@ public:
     void blitTo(const Framebuffer* target, const Viewport& src, const Viewport& dst,
                 bool linear = true) const;
 
-    unsigned id() const { return m_fbo; }
+    unsigned id() const { return m_fbo; } ///< the GL framebuffer name
 
 private:
     void create();
@@ -84,10 +91,10 @@ private:
 
     FramebufferOptions m_options;
     unsigned m_fbo = 0;
-    unsigned m_colorRb = 0, m_depthRb = 0; // renderbuffers (MSAA colour, depth)
+    unsigned m_colorRb = 0, m_depthRb = 0; ///< renderbuffers (MSAA colour, depth)
     Texture m_color, m_depth;
-    std::unique_ptr<Framebuffer> m_resolved; // MSAA: single-sample copy
-    mutable cv::Mat m_readBuffer;            // RGBA rows as GL returns them
+    std::unique_ptr<Framebuffer> m_resolved; ///< MSAA: single-sample copy
+    mutable cv::Mat m_readBuffer;            ///< RGBA rows as GL returns them
 };
 
 } // namespace te

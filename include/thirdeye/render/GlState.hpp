@@ -15,8 +15,11 @@ namespace te {
 /// A rectangle in framebuffer pixels, GL convention: origin at the bottom
 /// left. x and y may be negative (an image cropped to fill the target).
 struct Viewport {
+    ///@{
+    /// Bottom-left corner and size, pixels.
     int x = 0, y = 0, width = 0, height = 0;
-    bool operator==(const Viewport&) const = default;
+    ///@}
+    bool operator==(const Viewport&) const = default; ///< same rectangle
 };
 
 namespace gl {

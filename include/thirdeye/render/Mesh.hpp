@@ -19,30 +19,36 @@
 
 namespace te {
 
+/// A triangle mesh on the GPU (vertex array and buffers), RAII.
 class Mesh {
 public:
-    Mesh() = default;
+    Mesh() = default; ///< empty: draws nothing
+    /// Uploads `data` (needs a current context).
     explicit Mesh(const MeshData& data);
     ~Mesh();
+    ///@{
+    /// Takes over `other`'s GL objects (`other` is left empty).
     Mesh(Mesh&& other) noexcept;
     Mesh& operator=(Mesh&& other) noexcept;
+    ///@}
     Mesh(const Mesh&) = delete;
     Mesh& operator=(const Mesh&) = delete;
 
-    void draw() const;
+    void draw() const; ///< one draw call with the bound program
     /// Uploads per-instance model matrices (kept until the next call).
     void setInstances(std::span<const glm::mat4> models);
     /// Draws every instance set with setInstances() in one draw call.
     void drawInstanced() const;
+    /// setInstances(models), then drawInstanced().
     void drawInstanced(std::span<const glm::mat4> models) {
         setInstances(models);
         drawInstanced();
     }
 
-    std::size_t indexCount() const { return m_indexCount; }
-    std::size_t instanceCount() const { return m_instanceCount; }
-    const Bounds& bounds() const { return m_bounds; }
-    bool empty() const { return m_vao == 0; }
+    std::size_t indexCount() const { return m_indexCount; }       ///< three per triangle
+    std::size_t instanceCount() const { return m_instanceCount; } ///< of the last setInstances()
+    const Bounds& bounds() const { return m_bounds; }             ///< of the positions
+    bool empty() const { return m_vao == 0; }                     ///< nothing uploaded
 
 private:
     void reset();

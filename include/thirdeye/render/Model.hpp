@@ -22,17 +22,21 @@
 
 namespace te {
 
+/// A model on the GPU: one Mesh per part with its material and texture.
 class Model {
 public:
-    Model() = default;
+    Model() = default; ///< empty: draws nothing
+    /// Uploads `data` (needs a current context).
     explicit Model(const ModelData& data);
 
+    /// Draws every part with `shader` (bound), setting its material uniforms.
     void draw(const Shader& shader) const;
+    /// The same, once per instance matrix, one draw call per part.
     void drawInstanced(const Shader& shader, std::span<const glm::mat4> instances);
 
-    const Bounds& bounds() const { return m_bounds; }
-    std::size_t partCount() const { return m_parts.size(); }
-    bool empty() const { return m_parts.empty(); }
+    const Bounds& bounds() const { return m_bounds; }        ///< of every part
+    std::size_t partCount() const { return m_parts.size(); } ///< parts (one per material)
+    bool empty() const { return m_parts.empty(); }           ///< nothing uploaded
 
 private:
     struct Part {
@@ -42,8 +46,8 @@ private:
     void setMaterial(const Shader& shader, int material) const;
 
     std::vector<Part> m_parts;
-    std::vector<Material> m_materials; // images released after upload
-    std::vector<Texture> m_textures;   // one per material (empty when none)
+    std::vector<Material> m_materials; ///< images released after upload
+    std::vector<Texture> m_textures;   ///< one per material (empty when none)
     Bounds m_bounds;
 };
 

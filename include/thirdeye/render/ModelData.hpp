@@ -28,30 +28,33 @@
 
 namespace te {
 
+/// A Phong material as the loaders read it.
 struct Material {
-    std::string name = "default";
-    glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f}; // linear 0..1, alpha = opacity
-    glm::vec3 specular{0.2f};
-    float shininess = 32.0f;
-    cv::Mat diffuseImage{}; // BGR(A) texture image, empty when none
+    std::string name = "default";              ///< as the file names it
+    glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f}; ///< linear 0..1, alpha = opacity
+    glm::vec3 specular{0.2f};                  ///< specular colour, linear 0..1
+    float shininess = 32.0f;                   ///< Phong exponent
+    cv::Mat diffuseImage{};                    ///< BGR(A) texture image, empty when none
 };
 
+/// A model on the CPU: its parts and materials, as loaded from a file.
 struct ModelData {
+    /// The triangles of one material.
     struct Part {
-        MeshData mesh;
-        int material = 0; // index into materials
+        MeshData mesh;    ///< the part's triangles
+        int material = 0; ///< index into materials
     };
-    std::vector<Part> parts;
-    std::vector<Material> materials; // at least one
-    std::filesystem::path source;
+    std::vector<Part> parts;         ///< one per material used
+    std::vector<Material> materials; ///< at least one
+    std::filesystem::path source;    ///< the file it came from (empty: made in code)
 
-    Bounds bounds() const;
-    std::size_t triangleCount() const;
+    Bounds bounds() const;             ///< of every part
+    std::size_t triangleCount() const; ///< of every part
 
     /// By extension: .obj, .gltf, .glb.
     static ModelData load(const std::filesystem::path& file);
-    static ModelData loadObj(const std::filesystem::path& file);
-    static ModelData loadGltf(const std::filesystem::path& file);
+    static ModelData loadObj(const std::filesystem::path& file);  ///< Wavefront OBJ (+ MTL)
+    static ModelData loadGltf(const std::filesystem::path& file); ///< glTF 2.0 (.gltf, .glb)
     /// One part with one material (procedural shapes).
     static ModelData fromMesh(MeshData mesh, Material material = {});
 };

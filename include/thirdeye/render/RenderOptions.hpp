@@ -15,13 +15,17 @@
 
 namespace te {
 
+/// The render target and the background (render.*).
 struct RenderOptions {
-    int width = 0, height = 0; // render target in pixels; 0 = the input frame's size
-    int samples = 0;           // MSAA samples of the render target (0 = off)
-    glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};
-    bool undistort = false;                  // undistort the camera image with the camera model
-    BackgroundOptions background{};          // background.shaders.directory = render.shaderdir
-    std::filesystem::path shaderDirectory{}; // empty: embedded shaders only
+    ///@{
+    /// Render target in pixels; 0 = the input frame's size.
+    int width = 0, height = 0;
+    ///@}
+    int samples = 0;                              ///< MSAA samples of the render target (0 = off)
+    glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f}; ///< RGBA the target is cleared to
+    bool undistort = false;                  ///< undistort the camera image with the camera model
+    BackgroundOptions background{};          ///< background.shaders.directory = render.shaderdir
+    std::filesystem::path shaderDirectory{}; ///< empty: embedded shaders only
 };
 
 class Binder;

@@ -39,16 +39,19 @@
 
 namespace te {
 
+/// Where shader files come from and what is defined in them.
 struct ShaderLoadOptions {
     /// Where to look for shader files first (render.shaderdir); empty: embedded only.
     std::filesystem::path directory{};
-    /// Each becomes "#define <text>" after the #version line ("USE_TEXTURE", "SAMPLES 16").
+    /// Each becomes "\#define <text>" after the \#version line ("USE_TEXTURE", "SAMPLES 16").
     std::vector<std::string> defines{};
 };
 
+/// A linked GLSL program, RAII, with uniform setters and hot reload (see
+/// the top of this file).
 class Shader {
 public:
-    Shader() = default;
+    Shader() = default; ///< empty: no program
     /// Builds a program from source text; `name` stands for it in messages
     /// ("<name>.vert", "<name>.frag"). Includes resolve to embedded files.
     static Shader fromSource(const std::string& name, std::string_view vertexSource,
@@ -60,8 +63,11 @@ public:
                        const ShaderLoadOptions& options = {});
 
     ~Shader();
+    ///@{
+    /// Takes over `other`'s program (`other` is left empty).
     Shader(Shader&& other) noexcept;
     Shader& operator=(Shader&& other) noexcept;
+    ///@}
     Shader(const Shader&) = delete;
     Shader& operator=(const Shader&) = delete;
 
@@ -69,12 +75,14 @@ public:
     /// true when the program was replaced. Never throws for a bad edit.
     bool reloadIfChanged();
 
-    void use() const;
+    void use() const; ///< binds the program (glUseProgram)
     /// Location of a uniform (cached); -1 when the program has no such
     /// active uniform, which set() ignores as GL does.
     int uniformLocation(std::string_view name) const;
 
-    // Setters act on the program bound with use().
+    ///@{
+    /// Sets uniform `name` of the program bound with use() (ignored when
+    /// the program has no such active uniform).
     void set(std::string_view name, int v) const;
     void set(std::string_view name, bool v) const { set(name, v ? 1 : 0); }
     void set(std::string_view name, float v) const;
@@ -86,12 +94,13 @@ public:
     void set(std::string_view name, const glm::mat3& m) const;
     void set(std::string_view name, const glm::mat4& m) const;
     void set(std::string_view name, const std::vector<glm::vec2>& v) const;
+    ///@}
 
-    unsigned id() const { return m_program; }
-    const std::string& name() const { return m_name; }
-    bool empty() const { return m_program == 0; }
+    unsigned id() const { return m_program; }          ///< the GL program name
+    const std::string& name() const { return m_name; } ///< for messages
+    bool empty() const { return m_program == 0; }      ///< no program
 
-    /// The #version/precision header this build prepends (for tools and tests).
+    /// The \#version/precision header this build prepends (for tools and tests).
     static std::string_view glslHeader();
 
 private:

@@ -22,21 +22,25 @@
 
 namespace te {
 
+/// Where one line of an expanded shader came from.
 struct ShaderOrigin {
-    std::string file;
-    int line = 0; // 1-based line in `file`
+    std::string file; ///< shader file name (embedded or in the directory)
+    int line = 0;     ///< 1-based line in `file`
 };
 
+/// A shader source with its includes expanded, and where each line came from
+/// (so compile errors can name file and line).
 struct ExpandedShader {
-    std::string text;                        // what goes to the driver
-    std::vector<ShaderOrigin> lines;         // origin of each line of `text`
-    std::vector<std::string> sourceLines;    // the text of each line, for quoting
-    std::vector<std::filesystem::path> read; // files read from the directory (for hot reload)
+    std::string text;                        ///< what goes to the driver
+    std::vector<ShaderOrigin> lines;         ///< origin of each line of `text`
+    std::vector<std::string> sourceLines;    ///< the text of each line, for quoting
+    std::vector<std::filesystem::path> read; ///< files read from the directory (for hot reload)
 };
 
+/// One shader source file's text and where it was found.
 struct ShaderFile {
-    std::string text;
-    std::filesystem::path path; // empty for an embedded source
+    std::string text;           ///< the source
+    std::filesystem::path path; ///< empty for an embedded source
 };
 
 /// The version header for this build's target ("#version 330 core\n" on the

@@ -64,25 +64,28 @@ enum class TextureFilter { Nearest, Linear, LinearMipmap };
 enum class TextureWrap { ClampToEdge, Repeat, MirroredRepeat };
 /// How a texture's channels are read by shaders.
 enum class Swizzle {
-    Identity, // r g b a as stored
-    SwapRB,   // stored BGR(A): .r reads the third byte
-    Gray,     // one channel: r = g = b = stored r, a = 1
+    Identity, ///< r g b a as stored
+    SwapRB,   ///< stored BGR(A): .r reads the third byte
+    Gray,     ///< one channel: r = g = b = stored r, a = 1
 };
 
+/// Sampling and storage settings of a Texture.
 struct TextureOptions {
-    TextureFilter filter = TextureFilter::Linear;
-    TextureWrap wrap = TextureWrap::ClampToEdge;
+    TextureFilter filter = TextureFilter::Linear; ///< minification and magnification
+    TextureWrap wrap = TextureWrap::ClampToEdge;  ///< outside 0..1
     /// For fromMat: true when 3/4-channel Mats are BGR(A) (OpenCV's order).
     bool bgr = true;
     /// Depth textures: compare mode for sampler2DShadow (hardware PCF).
     bool depthCompare = false;
 };
 
+/// The faces of a cube map, in GL's order.
 enum class CubeFace { PositiveX, NegativeX, PositiveY, NegativeY, PositiveZ, NegativeZ };
 
+/// A GL texture (2D or cube map), RAII (see the top of this file).
 class Texture {
 public:
-    Texture() = default;
+    Texture() = default; ///< empty: no texture
     /// An uninitialised 2D texture.
     Texture(cv::Size size, TextureFormat format, const TextureOptions& options = {});
     /// An uninitialised cube map with square faces of `faceSize`.
@@ -93,8 +96,11 @@ public:
     static Texture fromFile(const std::filesystem::path& file, const TextureOptions& options = {});
 
     ~Texture();
+    ///@{
+    /// Takes over `other`'s texture (`other` is left empty).
     Texture(Texture&& other) noexcept;
     Texture& operator=(Texture&& other) noexcept;
+    ///@}
     Texture(const Texture&) = delete;
     Texture& operator=(const Texture&) = delete;
 
@@ -107,17 +113,17 @@ public:
     /// `rowPixels` pixels (the streaming path; see TextureStreamer).
     void uploadFromBoundBuffer(std::size_t offset, int rowPixels, int channels, int depth);
 
-    void bind(int unit) const;
-    void setFilter(TextureFilter filter);
-    void setWrap(TextureWrap wrap);
-    void setSwizzle(Swizzle swizzle);
-    void generateMipmaps();
+    void bind(int unit) const;            ///< binds it to texture unit `unit`
+    void setFilter(TextureFilter filter); ///< changes the sampling filter
+    void setWrap(TextureWrap wrap);       ///< changes the wrap mode
+    void setSwizzle(Swizzle swizzle);     ///< how shaders see the stored channels
+    void generateMipmaps();               ///< builds the mipmap chain from level 0
 
-    unsigned id() const { return m_id; }
-    cv::Size size() const { return m_size; }
-    TextureFormat format() const { return m_format; }
-    bool isCube() const { return m_cube; }
-    bool empty() const { return m_id == 0; }
+    unsigned id() const { return m_id; }              ///< the GL texture name
+    cv::Size size() const { return m_size; }          ///< pixels (a cube map: one face)
+    TextureFormat format() const { return m_format; } ///< the storage format
+    bool isCube() const { return m_cube; }            ///< a cube map
+    bool empty() const { return m_id == 0; }          ///< no texture
 
 private:
     void create(bool cube, const TextureOptions& options);

@@ -17,12 +17,18 @@
 
 namespace te {
 
+/// Texture uploads through a ring of pixel buffer objects, so the copy
+/// overlaps the GPU's work (see the top of this file).
 class TextureStreamer {
 public:
+    /// Uses `bufferCount` pixel buffers in turn (created on the first upload).
     explicit TextureStreamer(int bufferCount = 2);
     ~TextureStreamer();
+    ///@{
+    /// Takes over `other`'s buffers (`other` is left empty).
     TextureStreamer(TextureStreamer&& other) noexcept;
     TextureStreamer& operator=(TextureStreamer&& other) noexcept;
+    ///@}
     TextureStreamer(const TextureStreamer&) = delete;
     TextureStreamer& operator=(const TextureStreamer&) = delete;
 

@@ -42,15 +42,19 @@ namespace te {
 
 class App;
 
+/// A demo's AR scene: its objects on the tracked markers, lit by the
+/// estimated light, with a shadow or refraction effect (see the top of this file).
 class EffectsScene {
 public:
+    /// The effect the objects are drawn with.
     enum class Effect { Shadow, Refraction };
     /// When the light is estimated from the frame: only with light.enabled
     /// (it lights the object), or always (a demo shows the estimate).
     enum class Estimate { WhenEnabled, Always };
+    /// What initialize() builds.
     struct Setup {
-        Effect effect = Effect::Shadow;
-        Estimate estimate = Estimate::WhenEnabled;
+        Effect effect = Effect::Shadow;            ///< shadow or refraction
+        Estimate estimate = Estimate::WhenEnabled; ///< when to estimate the light
         /// Groups (or keys) the panel edits live; the tracker's are shown
         /// as taking effect at the next start.
         std::vector<std::string> liveGroups;
@@ -85,7 +89,7 @@ public:
     const std::optional<glm::mat4>& view() const;
     /// The direction towards the light used in the last draw (world).
     glm::vec3 lightDirection() const;
-    const SceneObject& object() const;
+    const SceneObject& object() const; ///< the demo's object as built by initialize()
     /// The camera scaled to the frame (for projecting world points).
     const CameraModel& camera() const;
 

@@ -18,15 +18,20 @@
 
 namespace te {
 
+/// The demo's object (scene.*) and its companion ball, fitted to stand on a marker.
 struct SceneObject {
-    Model model;
-    glm::mat4 fit{1.0f};   // model -> its spot, standing on z = 0
-    glm::mat4 place{1.0f}; // its spot on the marker (scene.offset, scene.lift)
-    Bounds bounds;         // after fit and place
-    Model companion;
-    glm::mat4 companionFit{1.0f};
-    bool hasCompanion = false;
+    Model model;                  ///< the object (scene.file or scene.shape)
+    glm::mat4 fit{1.0f};          ///< model -> its spot, standing on z = 0
+    glm::mat4 place{1.0f};        ///< its spot on the marker (scene.offset, scene.lift)
+    Bounds bounds;                ///< after fit and place
+    Model companion;              ///< the small ball beside it (scene.companion)
+    glm::mat4 companionFit{1.0f}; ///< companion model -> its spot beside the object
+    bool hasCompanion = false;    ///< scene.companion is on and the ball was built
+    ///@{
+    /// Turn about the marker's normal: speed (rad/s, from scene.spin) and the
+    /// angle reached (rad).
     float spin = 0, angle = 0;
+    ///@}
 
     /// Builds the object and its companion from scene.* (te::Error naming
     /// scene.file when the model cannot be loaded). Needs a GL context.

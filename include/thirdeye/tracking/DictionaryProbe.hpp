@@ -6,7 +6,11 @@
 // Each probed frame is searched once per family — DICT_4X4_1000,
 // DICT_5X5_1000, DICT_6X6_1000, DICT_7X7_1000, DICT_ARUCO_ORIGINAL and
 // OpenCV's four AprilTag dictionaries — with exact decodes only (no error
-// correction: a corrected read of a random square is the usual false id).
+// correction: a corrected read of a random square is the usual false id),
+// and a decode counts only when the quad reads cleanly as that family's
+// grid: warped to 8 px per cell and binarised, the cells are on average at
+// least 90 % one colour (real markers measured 0.93-1.0; 4x4 decodes of
+// finer markers mostly 0.78-0.87).
 // A candidate that decodes in several families counts for the one with the
 // most data bits (then the fewest codes): a chance exact match of 36 bits
 // is far less likely than one of 16. The smaller dictionaries of a family

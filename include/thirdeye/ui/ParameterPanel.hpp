@@ -25,12 +25,15 @@
 
 namespace te {
 
+/// One parameter the panel shows.
 struct PanelEntry {
-    const ParamSpec* spec = nullptr; // owned by the panel's schema copy
-    std::string group;               // the shown group it belongs to
-    bool restart = false;            // takes effect at the next start only
+    const ParamSpec* spec = nullptr; ///< owned by the panel's schema copy
+    std::string group;               ///< the shown group it belongs to
+    bool restart = false;            ///< takes effect at the next start only
 };
 
+/// The tuning panel's model, GL-free: which parameters it shows, their
+/// values, and checked edits (see the top of this file).
 class ParameterPanel {
 public:
     /// `values` must be validated against `schema` with defaults applied
@@ -41,10 +44,11 @@ public:
     ParameterPanel(const ParameterPanel&) = delete;
     ParameterPanel& operator=(const ParameterPanel&) = delete;
 
-    const std::vector<PanelEntry>& entries() const { return m_entries; }
-    const std::vector<std::string>& groups() const { return m_groups; }
-    const ParameterList& values() const { return m_values; }
-    const Schema& schema() const { return m_schema; }
+    const std::vector<PanelEntry>& entries() const { return m_entries; } ///< in display order
+    const std::vector<std::string>& groups() const { return m_groups; }  ///< shown groups, in order
+    const ParameterList& values() const { return m_values; }             ///< every current value
+    const Schema& schema() const { return m_schema; }                    ///< the panel's copy
+    /// The current value at `path` (throws te::Error when there is none).
     const Value& value(std::string_view path) const { return m_values.value(path); }
 
     /// Sets one shown parameter; returns the Schema's complaint (naming the

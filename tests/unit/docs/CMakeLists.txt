@@ -38,3 +38,14 @@ te_add_test(te_doc_tracker_tests
   SOURCES WritingATrackerTest.cpp ${CMAKE_CURRENT_BINARY_DIR}/PlainArucoBackend.cpp
   LIBS thirdeye::tracking thirdeye::input thirdeye::config opencv_aruco
   LABELS unit)
+
+# The API reference (docs/Doxyfile): Doxygen fails on any undocumented public
+# name of the modules it lists. Written into the build tree, not the source.
+find_program(TE_DOXYGEN doxygen)
+if(TE_DOXYGEN)
+  add_test(NAME docs.api_reference_complete
+    COMMAND sh -c "( cat docs/Doxyfile; echo 'OUTPUT_DIRECTORY = ${CMAKE_CURRENT_BINARY_DIR}/api' ) | \"$0\" -"
+            ${TE_DOXYGEN}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.api_reference_complete PROPERTIES LABELS unit)
+endif()

@@ -3,8 +3,10 @@
 // decode chooses nothing, and marker-free frames keep the tracker searching.
 #include "TrackingTestUtil.hpp"
 
+#include <SharedData.hpp>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/input/SyntheticScene.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
@@ -119,6 +121,27 @@ TEST(DictionaryProbeTest, MarkerFreeFramesChooseNothing) {
         EXPECT_TRUE(tracker->findMarkers(f).empty()) << i;
     }
     EXPECT_EQ(tracker->markerSet(), "auto");
+}
+
+// Real photos: the six DICT_6X6_250 markers of singlemarkersoriginal.jpg win
+// over the false 4x4 id that image is known for; gboriginal.png's markers are
+// of an old 6x6 revision that no dictionary holds, and several of its
+// squares decode exactly as 4x4 codes (ids 62, 294, 431, 505) — all but one
+// read unclean as 4x4 cells, so nothing is chosen.
+TEST(DictionaryProbeTest, RealPhotos) {
+    TE_REQUIRE_SHARED(markers, "photos/singlemarkersoriginal.jpg");
+    TE_REQUIRE_SHARED(oldBoard, "photos/gboriginal.png");
+    DictionaryProbe probe(test::optionsWith());
+    probe.add(cv::imread(markers.string(), cv::IMREAD_GRAYSCALE));
+    ASSERT_TRUE(probe.decision().has_value()) << probe.hint();
+    EXPECT_EQ(probe.decision()->dictionary, "DICT_6X6_250");
+    EXPECT_EQ(probe.decision()->ids, (std::set<int>{23, 40, 62, 98, 124, 203}));
+
+    DictionaryProbe other(test::optionsWith());
+    other.add(cv::imread(oldBoard.string(), cv::IMREAD_GRAYSCALE));
+    EXPECT_FALSE(other.decision().has_value()) << other.hint();
+    for (const DictionaryVote& v : other.votes())
+        EXPECT_LE(v.ids.size(), 1u) << v.dictionary;
 }
 
 TEST(DictionaryProbeTest, AutoWithABoardIsAnError) {

@@ -15,6 +15,7 @@
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kBinary = std::string(THIRDEYE_BINARY_DIR) + "/apps/thirdeye/thirdeye";
 
@@ -93,6 +94,63 @@ TEST(TrackCommandTest, SyntheticFramesWithABoardLine) {
     EXPECT_TRUE(lines[0]["board"].is_object());
     EXPECT_THAT(r.out, HasSubstr("3 frames from synthetic"));
     EXPECT_THAT(r.out, HasSubstr("synthetic scene's camera"));
+}
+
+nlohmann::json readJson(const std::filesystem::path& p) {
+    std::ifstream in(p);
+    return nlohmann::json::parse(in);
+}
+
+// 4x4 markers with the default 6x6 dictionary: nothing found, and the
+// summary says which dictionary the candidates decode in.
+TEST(TrackCommandTest, NoMarkersHintNamesTheDictionaryTheCandidatesDecodeIn) {
+    const auto summary = tempFile("hint.json");
+    const CommandRun r =
+        run("--frames 2 --set input.size.width=640 --set input.size.height=360 "
+            "--set input.synthetic.dictionary=DICT_4X4_50 --output " +
+            tempFile("hint.jsonl").string() + " --summary-json " + summary.string());
+    ASSERT_EQ(r.rc, 0) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("markers in 0 frames; candidates decode as DICT_4X4_50 (2 "
+                                 "frames): set tracker.aruco.dictionary = DICT_4X4_50 or auto"));
+    const nlohmann::json j = readJson(summary);
+    EXPECT_EQ(j["markerSet"], "DICT_6X6_250");
+    ASSERT_EQ(j["dictionaryCandidates"].size(), 1u) << j.dump();
+    EXPECT_EQ(j["dictionaryCandidates"][0]["dictionary"], "DICT_4X4_50");
+    EXPECT_EQ(j["dictionaryCandidates"][0]["frames"], 2);
+    EXPECT_EQ(j["dictionaryCandidates"][0]["ids"], nlohmann::json({0, 1}));
+}
+
+// auto on AprilTag 36h11 markers: chosen on the first frame, said in the log,
+// the summary and the summary JSON.
+TEST(TrackCommandTest, AutoDictionaryIsChosenAndReported) {
+    const auto summary = tempFile("auto.json");
+    const CommandRun r =
+        run("--frames 3 --set input.size.width=640 --set input.size.height=360 "
+            "--set input.synthetic.dictionary=DICT_APRILTAG_36h11 "
+            "--set tracker.aruco.dictionary=auto --output " +
+            tempFile("auto.jsonl").string() + " --summary-json " + summary.string());
+    ASSERT_EQ(r.rc, 0) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("tracker.aruco.dictionary = auto chose DICT_APRILTAG_36h11 (ids "
+                                 "0, 1 in 1 of 1 probed frames)"));
+    EXPECT_THAT(r.out, HasSubstr("backend aruco (tracker.aruco.dictionary = auto: "
+                                 "DICT_APRILTAG_36h11); markers in 3 frames"));
+    const nlohmann::json j = readJson(summary);
+    EXPECT_EQ(j["markerSet"], "DICT_APRILTAG_36h11");
+    EXPECT_EQ(j["framesWithMarkers"], 3);
+    EXPECT_TRUE(j["dictionaryCandidates"].empty());
+}
+
+// A photo without markers (a chessboard): auto chooses nothing.
+TEST(TrackCommandTest, AutoOnAMarkerFreePhotoChoosesNothing) {
+    TE_REQUIRE_SHARED(photo, "calibration/chessboard_9x6/left01.jpg");
+    const auto summary = tempFile("none.json");
+    const CommandRun r =
+        run(photo.string() + " --set tracker.aruco.dictionary=auto --output " +
+            tempFile("none.jsonl").string() + " --summary-json " + summary.string());
+    ASSERT_EQ(r.rc, 0) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("(tracker.aruco.dictionary = auto: none); markers in 0 frames; "));
+    EXPECT_THAT(r.out, Not(HasSubstr("auto chose DICT")));
+    EXPECT_EQ(readJson(summary)["markerSet"], "auto");
 }
 
 TEST(TrackCommandTest, ErrorsNameTheCause) {

@@ -14,16 +14,17 @@
 
 namespace te {
 
+/// The camera image as a GL cube map (reflections, cubemap refraction).
 class EnvironmentCube {
 public:
     /// Builds the faces from `bgr` (CV_8UC3, seen through `K`) and uploads them.
     void update(const cv::Mat& bgr, const cv::Matx33d& K, int faceSize);
-    const Texture& texture() const { return m_texture; }
-    const EnvironmentFaces& faces() const { return m_faces; }
-    bool empty() const { return m_texture.empty(); }
+    const Texture& texture() const { return m_texture; }      ///< the cube map
+    const EnvironmentFaces& faces() const { return m_faces; } ///< its faces on the CPU
+    bool empty() const { return m_texture.empty(); }          ///< update() never ran
     /// Milliseconds the last update spent on the CPU (faces) and uploading.
     double lastBuildMs() const { return m_buildMs; }
-    double lastUploadMs() const { return m_uploadMs; }
+    double lastUploadMs() const { return m_uploadMs; } ///< see lastBuildMs()
 
 private:
     EnvironmentFaces m_faces;

@@ -28,8 +28,10 @@ namespace te {
 void applyLight(const Shader& shader, const glm::mat4& view, const glm::vec3& towardLightWorld,
                 const LightUniforms& light);
 
+/// Draws models lit by the estimated light, with shadows (effects_lit.frag).
 class LitPass {
 public:
+    /// Compiles the program (te::Error when the shaders do not build).
     explicit LitPass(const ShaderLoadOptions& shaders = {});
 
     /// Binds the program and sets camera, light and shadow uniforms
@@ -42,7 +44,8 @@ public:
     /// Draws a bare mesh with one material.
     void draw(const Mesh& mesh, const glm::mat4& modelToWorld, const Material& material);
 
-    Shader& shader() { return m_program; }
+    Shader& shader() { return m_program; } ///< the program (for extra uniforms)
+    /// Recompiles the shaders whose files changed (shader hot reload).
     void reloadShaders() { m_program.reloadIfChanged(); }
 
 private:

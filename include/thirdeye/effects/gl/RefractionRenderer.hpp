@@ -33,13 +33,17 @@
 
 namespace te {
 
+/// Draws transparent objects that refract (and reflect) the camera image.
 class RefractionRenderer {
 public:
+    /// Compiles the program (te::Error when the shaders do not build).
     explicit RefractionRenderer(const RefractionOptions& options = {},
                                 const ShaderLoadOptions& shaders = {});
 
-    void setOptions(const RefractionOptions& options) { m_options = options; }
-    const RefractionOptions& options() const { return m_options; }
+    void setOptions(const RefractionOptions& options) {
+        m_options = options;
+    }                                                              ///< from the next draw
+    const RefractionOptions& options() const { return m_options; } ///< as in use
 
     /// After the background is drawn into the bound framebuffer of
     /// `targetSize`, with the image in `imageViewport`: copies the screen
@@ -50,11 +54,13 @@ public:
     /// Draws `model` placed by `modelToWorld` in the current viewport.
     void draw(const Model& model, const glm::mat4& projection, const glm::mat4& view,
               const glm::mat4& modelToWorld);
+    /// Draws a bare mesh the same way.
     void draw(const Mesh& mesh, const glm::mat4& projection, const glm::mat4& view,
               const glm::mat4& modelToWorld);
 
-    const EnvironmentCube& environment() const { return m_cube; }
-    const ScreenCopy& screen() const { return m_screen; }
+    const EnvironmentCube& environment() const { return m_cube; } ///< of the last prepare()
+    const ScreenCopy& screen() const { return m_screen; }         ///< of the last prepare()
+    /// Recompiles the shaders whose files changed (shader hot reload).
     void reloadShaders() { m_program.reloadIfChanged(); }
 
 private:

@@ -16,6 +16,7 @@
 
 namespace te {
 
+/// A copy of what has been drawn so far, for effects that look behind an object.
 class ScreenCopy {
 public:
     ScreenCopy();
@@ -27,6 +28,7 @@ public:
     void capture(cv::Size targetSize);
     /// RGBA8, the target's size, row 0 at the bottom (GL convention).
     const Texture& texture() const;
+    /// The copy's size (0x0 before the first capture()).
     cv::Size size() const { return m_copy ? m_copy->size() : cv::Size(); }
 
 private:

@@ -28,8 +28,11 @@
 
 namespace te {
 
+/// The invisible plane that shows only the shadows falling on the real
+/// surface (see the top of this file).
 class ShadowCatcher {
 public:
+    /// Compiles the program (te::Error when the shaders do not build).
     explicit ShadowCatcher(const ShaderLoadOptions& shaders = {});
 
     /// Draws into the bound framebuffer (in the viewport already set):
@@ -49,11 +52,12 @@ public:
     static void footprint(const ShadowMap& shadows, const glm::mat4& planeToWorld, glm::vec2 size,
                           glm::vec2& centre, glm::vec2& clipped);
 
+    /// Recompiles the shaders whose files changed (shader hot reload).
     void reloadShaders() { m_program.reloadIfChanged(); }
 
 private:
     Shader m_program;
-    Mesh m_plane; // unit square in z = 0, scaled per draw
+    Mesh m_plane; ///< unit square in z = 0, scaled per draw
 };
 
 } // namespace te

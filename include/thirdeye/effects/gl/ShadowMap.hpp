@@ -47,8 +47,11 @@ inline constexpr int kShadowMapUnit = 4;
 inline constexpr int kEnvironmentUnit = 5;
 inline constexpr int kScreenUnit = 6;
 
+/// The light's depth map of the shadow casters, and the uniforms that let
+/// receivers look it up (see the top of this file).
 class ShadowMap {
 public:
+    /// Creates the map and compiles the depth program (te::Error on failure).
     explicit ShadowMap(const ShadowOptions& options = {}, const ShaderLoadOptions& shaders = {});
     ~ShadowMap();
     ShadowMap(const ShadowMap&) = delete;
@@ -57,18 +60,21 @@ public:
     /// Takes new options (the tuning panel): a new map size re-creates the
     /// map, a new sample count regenerates the Poisson disk.
     void setOptions(const ShadowOptions& options);
-    const ShadowOptions& options() const { return m_options; }
+    const ShadowOptions& options() const { return m_options; } ///< as in use
 
     /// Points the light and fits its frustum around `casters` (world).
     void setLight(const ShadowLight& light, const Bounds& casters);
-    const ShadowLight& light() const { return m_light; }
+    const ShadowLight& light() const { return m_light; } ///< of the last setLight()
     /// The casters' bounds the frustum was last fitted around (world).
     const Bounds& casters() const { return m_casters; }
 
     /// Starts the depth pass (see above).
     void begin();
+    ///@{
+    /// Draws a caster placed by `modelToWorld` into the map (between begin() and end()).
     void drawCaster(const Model& model, const glm::mat4& modelToWorld);
     void drawCaster(const Mesh& mesh, const glm::mat4& modelToWorld);
+    ///@}
     /// Instances placed by `instances`, each with `modelToInstance` first.
     void drawCasterInstanced(Model& model, std::span<const glm::mat4> instances,
                              const glm::mat4& modelToInstance = glm::mat4(1.0f));
@@ -86,12 +92,14 @@ public:
 
     /// Unit vector from `worldPoint` towards the light.
     glm::vec3 towardLight(const glm::vec3& worldPoint) const;
-    const glm::mat4& lightView() const { return m_view; }
-    const glm::mat4& lightProjection() const { return m_projection; }
-    glm::vec2 depthRange() const { return m_depthRange; }
+    const glm::mat4& lightView() const { return m_view; }             ///< world -> light
+    const glm::mat4& lightProjection() const { return m_projection; } ///< the light's frustum
+    glm::vec2 depthRange() const { return m_depthRange; }             ///< near, far of that frustum
     /// World size of one texel (spot lights: at distance 1 from the light).
     float texelWorld() const { return m_texelWorld; }
+    /// The depth map (shadow.mapsize square).
     const Texture& depthTexture() const { return m_target->depthTexture(); }
+    /// The Poisson disk's sample offsets, unit disk (shadow.filter = poisson).
     const std::vector<glm::vec2>& poissonDisk() const { return m_disk; }
 
 private:
@@ -106,11 +114,11 @@ private:
     std::vector<glm::vec2> m_disk;
     glm::mat4 m_view{1.0f}, m_projection{1.0f};
     glm::vec2 m_depthRange{0.0f, 1.0f};
-    glm::vec3 m_toward{0.0f, 0.0f, 1.0f}; // directional: towards the light; spot: -axis
+    glm::vec3 m_toward{0.0f, 0.0f, 1.0f}; ///< directional: towards the light; spot: -axis
     float m_texelWorld = 0.0f;
     float m_spotCos = 0.0f;
     struct Saved;
-    std::unique_ptr<Saved> m_saved; // the framebuffer and viewport begin() found
+    std::unique_ptr<Saved> m_saved; ///< the framebuffer and viewport begin() found
 };
 
 } // namespace te

@@ -29,14 +29,17 @@
 
 namespace te {
 
+/// How the tuning panel looks and where it saves.
 struct TuningPanelOptions {
-    std::filesystem::path saveFile = "thirdeye-tuned.plf"; // where "Save" writes
-    bool visible = true;
-    std::string title = "ThirdEye tuning";
+    std::filesystem::path saveFile = "thirdeye-tuned.plf"; ///< where "Save" writes
+    bool visible = true;                                   ///< shown at start (Tab toggles)
+    std::string title = "ThirdEye tuning";                 ///< the window title bar's text
 };
 
+/// The ImGui window over a ParameterPanel (see the top of this file).
 class TuningPanel {
 public:
+    /// A panel editing `model` (which must outlive it); needs a GL context.
     TuningPanel(ParameterPanel& model, TuningPanelOptions options = {});
     ~TuningPanel();
     TuningPanel(const TuningPanel&) = delete;
@@ -46,17 +49,19 @@ public:
     /// the target in `shown` (GL convention, as te::App::present() blits it).
     void setWindowMapping(cv::Size window, cv::Size target, cv::Rect shown);
 
-    // Input in window pixels (y down); each returns true when the panel used it.
+    ///@{
+    /// Input in window pixels (y down); each returns true when the panel used it.
     bool mouseMove(double x, double y);
     bool mouseButton(MouseButton button, bool pressed);
     bool scroll(double dx, double dy);
     bool key(Key key, KeyAction action, int mods);
+    ///@}
 
     /// Draws into the bound framebuffer of `targetSize` (after the scene).
     void draw(cv::Size targetSize, const Stats& stats, double fps);
 
-    bool visible() const { return m_options.visible; }
-    void setVisible(bool v) { m_options.visible = v; }
+    bool visible() const { return m_options.visible; } ///< it is drawn
+    void setVisible(bool v) { m_options.visible = v; } ///< shows or hides it
     /// The last save's outcome ("saved to ..." or the error), empty before.
     const std::string& status() const { return m_status; }
     /// Writes the model's values to options.saveFile now (what the button does).
