@@ -151,7 +151,7 @@ std::filesystem::path reportPath(const CalibrationJob& job) {
 }
 
 std::string calibrationReportJson(const CalibrationResult& r, const CalibrationJob& job) {
-    using nlohmann::json;
+    using json = nlohmann::ordered_json; // fields in the documented order
     // -1 in the structs means "not measured": null here.
     const auto orNull = [](double v) { return v < 0 ? json(nullptr) : json(v); };
     json views = json::array();
