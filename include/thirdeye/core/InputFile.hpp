@@ -39,7 +39,7 @@
 
 namespace te {
 
-/// The caps on hostile input (see above; each field's variable in the table).
+/// The caps on hostile input (the table above names the key that raises each).
 struct Limits {
     std::uint64_t configBytes =
         16ull << 20; ///< bytes of a .plf file (THIRDEYE_MAX_CONFIG_BYTES, not a key)
