@@ -194,13 +194,30 @@ void Background::upload(const cv::Mat& pixels, PixelFormat format) {
                       format == PixelFormat::BGRA ? Swizzle::SwapRB : Swizzle::Identity);
         break;
     case PixelFormat::GRAY:
+#if defined(__EMSCRIPTEN__) // no Gray swizzle in WebGL2
+        cv::cvtColor(pixels, m_rgba, cv::COLOR_GRAY2RGBA);
+        conversion = (nowSeconds() - t0) * 1e3;
+        uploadTexture(0, m_rgba, TextureFormat::RGBA8, Swizzle::Identity);
+#else
         uploadTexture(0, pixels, TextureFormat::R8, Swizzle::Gray);
+#endif
         break;
     case PixelFormat::NV12:
     case PixelFormat::NV21: {
         const cv::Mat y = pixels.rowRange(0, h);
         const cv::Mat uv(h / 2, w / 2, CV_8UC2, const_cast<uchar*>(pixels.ptr(h)), pixels.step[0]);
         uploadTexture(0, y, TextureFormat::R8, Swizzle::Identity);
+#if defined(__EMSCRIPTEN__)
+        // No swizzle in WebGL2: NV21's VU pairs are swapped to UV on the CPU.
+        if (format == PixelFormat::NV21) {
+            cv::Mat vu(uv.size(), CV_8UC2);
+            const int fromTo[] = {0, 1, 1, 0};
+            cv::mixChannels(&uv, 1, &vu, 1, fromTo, 2);
+            uploadTexture(1, vu, TextureFormat::RG8, Swizzle::Identity);
+        } else {
+            uploadTexture(1, uv, TextureFormat::RG8, Swizzle::Identity);
+        }
+#else
         // NV21 stores V before U: the swizzle makes .r read U for both.
         uploadTexture(1, uv, TextureFormat::RG8, Swizzle::Identity);
         if (format == PixelFormat::NV21) {
@@ -209,6 +226,7 @@ void Background::upload(const cv::Mat& pixels, PixelFormat format) {
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_R, GL_GREEN);
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_G, GL_RED);
         }
+#endif
         break;
     }
     case PixelFormat::I420: {

@@ -2,6 +2,9 @@
 
 #include <cassert>
 #include <opencv2/imgcodecs.hpp>
+#if defined(__EMSCRIPTEN__)
+#include <opencv2/imgproc.hpp>
+#endif
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/render/Texture.hpp>
 #include <utility>
@@ -72,6 +75,17 @@ const void* prepareUnpack(const cv::Mat& image) {
     glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(image.step[0] / elem));
     return image.data;
 }
+
+#if defined(__EMSCRIPTEN__)
+// WebGL2 has no GL_TEXTURE_SWIZZLE_*: a BGR(A) image is reordered on the CPU
+// instead (into `scratch`), so the texture holds RGB(A).
+const cv::Mat& emulateSwizzle(const cv::Mat& image, Swizzle swizzle, cv::Mat& scratch) {
+    if (swizzle != Swizzle::SwapRB || image.depth() != CV_8U || image.channels() < 3)
+        return image;
+    cv::cvtColor(image, scratch, image.channels() == 3 ? cv::COLOR_BGR2RGB : cv::COLOR_BGRA2RGBA);
+    return scratch;
+}
+#endif
 
 void applyFilter(GLenum target, TextureFilter filter) {
     const GLint mag = filter == TextureFilter::Nearest ? GL_NEAREST : GL_LINEAR;
@@ -170,6 +184,15 @@ void Texture::create(bool cube, const TextureOptions& options) {
 Texture Texture::fromMat(const cv::Mat& image, const TextureOptions& options) {
     if (image.empty())
         throw Error("texture: the image is empty");
+#if defined(__EMSCRIPTEN__)
+    if (image.type() == CV_8UC1) { // no Gray swizzle in WebGL2: store it as RGB
+        cv::Mat rgb;
+        cv::cvtColor(image, rgb, cv::COLOR_GRAY2RGB);
+        TextureOptions o = options;
+        o.bgr = false;
+        return fromMat(rgb, o);
+    }
+#endif
     Texture t(image.size(), textureFormatFor(image.type()), options);
     if (image.depth() == CV_8U) {
         if (image.channels() == 1)
@@ -204,7 +227,8 @@ void Texture::reset() {
 }
 
 Texture::Texture(Texture&& o) noexcept
-    : m_id(std::exchange(o.m_id, 0u)), m_size(o.m_size), m_format(o.m_format), m_cube(o.m_cube) {}
+    : m_id(std::exchange(o.m_id, 0u)), m_size(o.m_size), m_format(o.m_format), m_cube(o.m_cube),
+      m_swizzle(o.m_swizzle) {}
 
 Texture& Texture::operator=(Texture&& o) noexcept {
     if (this != &o) {
@@ -213,6 +237,7 @@ Texture& Texture::operator=(Texture&& o) noexcept {
         m_size = o.m_size;
         m_format = o.m_format;
         m_cube = o.m_cube;
+        m_swizzle = o.m_swizzle;
     }
     return *this;
 }
@@ -221,7 +246,13 @@ void Texture::upload(const cv::Mat& image) {
     assert(!m_cube && m_id);
     assert(image.size() == m_size);
     assert(image.channels() == info(m_format).channels);
+#if defined(__EMSCRIPTEN__)
+    cv::Mat scratch;
+    const cv::Mat& pixels = emulateSwizzle(image, m_swizzle, scratch);
+    const void* data = prepareUnpack(pixels);
+#else
     const void* data = prepareUnpack(image);
+#endif
     glBindTexture(GL_TEXTURE_2D, m_id);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, m_size.width, m_size.height,
                     pixelFormat(image.channels()),
@@ -231,7 +262,13 @@ void Texture::upload(const cv::Mat& image) {
 void Texture::upload(const cv::Mat& image, CubeFace face) {
     assert(m_cube && m_id);
     assert(image.size() == m_size);
+#if defined(__EMSCRIPTEN__)
+    cv::Mat scratch;
+    const cv::Mat& pixels = emulateSwizzle(image, m_swizzle, scratch);
+    const void* data = prepareUnpack(pixels);
+#else
     const void* data = prepareUnpack(image);
+#endif
     glBindTexture(GL_TEXTURE_CUBE_MAP, m_id);
     glTexSubImage2D(faceTarget(face), 0, 0, 0, m_size.width, m_size.height,
                     pixelFormat(image.channels()),
@@ -265,6 +302,8 @@ void Texture::setWrap(TextureWrap wrap) {
 }
 
 void Texture::setSwizzle(Swizzle s) {
+    m_swizzle = s;
+#if !defined(__EMSCRIPTEN__) // WebGL2: emulated in upload() and fromMat()
     const GLenum target = m_cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
     glBindTexture(target, m_id);
     GLint rgba[4] = {GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA};
@@ -279,6 +318,7 @@ void Texture::setSwizzle(Swizzle s) {
     glTexParameteri(target, GL_TEXTURE_SWIZZLE_G, rgba[1]);
     glTexParameteri(target, GL_TEXTURE_SWIZZLE_B, rgba[2]);
     glTexParameteri(target, GL_TEXTURE_SWIZZLE_A, rgba[3]);
+#endif
 }
 
 void Texture::generateMipmaps() {

@@ -43,6 +43,12 @@ TextureStreamer& TextureStreamer::operator=(TextureStreamer&& o) noexcept {
 
 void TextureStreamer::upload(Texture& texture, const cv::Mat& image) {
     assert(image.size() == texture.size());
+#if defined(__EMSCRIPTEN__)
+    // WebGL has no mapped buffers (emscripten emulates them with a copy) and
+    // uploads asynchronously anyway: the plain path is the fast one.
+    texture.upload(image);
+    return;
+#endif
     const std::size_t rowBytes = static_cast<std::size_t>(image.cols) * image.elemSize();
     const std::size_t bytes = rowBytes * static_cast<std::size_t>(image.rows);
     const GLuint buffer = m_buffers[m_next];

@@ -5,7 +5,9 @@
 // BGR: 3- and 4-channel Mats are uploaded byte for byte and the texture's
 // swizzle puts red back in .r, so no pixel is converted on the CPU; a
 // 1-channel 8-bit image reads as grey (r = g = b). Swizzles apply to
-// sampling only, not to framebuffer blits.
+// sampling only, not to framebuffer blits. WebGL2 has no texture swizzle:
+// there SwapRB reorders the bytes on upload and fromMat() stores a grey
+// image as RGB, so shaders read the same values on both.
 //
 // 3-channel data goes into a 3-channel (RGB8) texture: uploading it into a
 // 4-channel texture makes the driver expand every pixel (≈ 2 ms at 1080p on
@@ -127,6 +129,7 @@ private:
     cv::Size m_size;
     TextureFormat m_format = TextureFormat::RGBA8;
     bool m_cube = false;
+    Swizzle m_swizzle = Swizzle::Identity; // emulated on upload where GL lacks swizzles
 };
 
 } // namespace te
