@@ -36,6 +36,12 @@ void App::addInputHandler(InputHandler& handler) {
 void App::setStopFlag(const std::atomic<bool>* flag) {
     d->stopFlag = flag;
 }
+void App::setSourceFactory(SourceFactory factory) {
+    d->sourceFactory = std::move(factory);
+}
+void App::setBackgroundSupplier(BackgroundSupplier supplier) {
+    d->backgroundSupplier = std::move(supplier);
+}
 double App::fps() const {
     return d->fps;
 }
@@ -167,7 +173,10 @@ void App::setup() {
             d->context->info().platform + ")");
 
     const InputOptions inputOpts = inputOptions(d->config);
-    d->source = makeFrameSource(inputOpts);
+    if (d->sourceFactory)
+        d->source = d->sourceFactory(inputOpts);
+    if (!d->source)
+        d->source = makeFrameSource(inputOpts);
     if (!readFrame()) {
         const SourceInfo info = d->source->info();
         throw Error("input: " + info.name + " delivered no frame" +
@@ -362,8 +371,15 @@ bool App::nextPipelined() {
     if (!d->pipeline)
         d->pipeline = std::make_unique<FramePipeline>(*d->source, *d->tracker, 2);
     const double t0 = nowSeconds();
-    const FramePipeline::Item& it = d->pipeline->next();
+    // A live source (the browser camera, fed by this very thread) must not
+    // be waited for: until the worker has the next frame tracked, the
+    // current one is drawn again.
+    const FramePipeline::Item* ready =
+        d->source->info().live ? d->pipeline->tryNext() : &d->pipeline->next();
     d->stats.add(d->wait, (nowSeconds() - t0) * 1e3);
+    if (!ready)
+        return true;
+    const FramePipeline::Item& it = *ready;
     if (it.end) {
         if (!it.error.empty())
             throw Error(it.error);
@@ -441,7 +457,7 @@ void App::drawBackground() {
         gl::finish();
     if (d->imageValid)
         d->background->upload(d->image, PixelFormat::BGR);
-    else
+    else if (!d->backgroundSupplier || !d->backgroundSupplier(frame(), *d->background))
         d->background->upload(frame());
     const auto& t = d->background->lastTiming();
     double upload = t.upload;

@@ -19,6 +19,8 @@ struct App::State {
     std::vector<InputHandler*> inputHandlers; // addInputHandler(), first added first asked
     AppArguments args;
     const std::atomic<bool>* stopFlag = nullptr;
+    SourceFactory sourceFactory;           // setSourceFactory(), may be empty
+    BackgroundSupplier backgroundSupplier; // setBackgroundSupplier(), may be empty
     Schema schema;
     ParameterList config;
     AppOptions options;

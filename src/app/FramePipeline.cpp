@@ -58,6 +58,15 @@ void FramePipeline::work() {
     }
 }
 
+const FramePipeline::Item* FramePipeline::tryNext() {
+    {
+        std::lock_guard lock(m_mutex);
+        if (!m_ended && m_produced == m_consumed)
+            return nullptr;
+    }
+    return &next(); // one is ready (or the end item): next() does not wait
+}
+
 const FramePipeline::Item& FramePipeline::next() {
     const auto ring = static_cast<std::int64_t>(m_slots.size());
     std::unique_lock lock(m_mutex);

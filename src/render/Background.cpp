@@ -126,6 +126,7 @@ void Background::upload(const cv::Mat& pixels, PixelFormat format) {
     m_format = format;
     m_pixels = pixels;
     m_timing = {};
+    m_external = 0;
 
     BackgroundPath path = m_options.path;
     if (path == BackgroundPath::Auto)
@@ -250,7 +251,19 @@ void Background::upload(const cv::Mat& pixels, PixelFormat format) {
     m_shaderReady = true;
 }
 
+void Background::showTexture(unsigned texture, cv::Size size) {
+    m_size = size;
+    m_format = PixelFormat::RGBA;
+    m_pixels = cv::Mat();
+    m_timing = {};
+    m_external = texture;
+    m_blitReady = true; // the blit path's layout; the shader path reads it flipped
+    m_shaderReady = false;
+}
+
 bool Background::canBlit(int targetSamples) const {
+    if (m_external && (undistorting() || m_options.path == BackgroundPath::Shader))
+        return false; // upload() makes this choice for uploaded frames
     return m_blitReady && targetSamples == 0;
 }
 
@@ -306,7 +319,10 @@ void Background::drawShader(const Viewport& rect) {
     s.set("uPlane1", 1);
     s.set("uPlane2", 2);
     s.set("uMap", 3);
-    if (m_blitReady) {
+    if (m_external) {
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, m_external);
+    } else if (m_blitReady) {
         m_blitTexture.bind(0);
     } else {
         for (int i = 0; i < 3; ++i)
@@ -338,7 +354,7 @@ void Background::draw(cv::Size targetSize, int targetSamples) {
         glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFbo);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, m_readFbo);
         glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                               m_blitTexture.id(), 0);
+                               m_external ? m_external : m_blitTexture.id(), 0);
         // The buffer's rows are already bottom-up, so a 1:1 blit is a copy.
         const bool scaled = rect.width != m_size.width || rect.height != m_size.height;
         glBlitFramebuffer(0, 0, m_size.width, m_size.height, rect.x, rect.y, rect.x + rect.width,

@@ -35,6 +35,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <glm/mat4x4.hpp>
 #include <memory>
 #include <optional>
@@ -58,6 +59,8 @@
 
 namespace te {
 
+struct InputOptions;
+
 class App {
 public:
     App();
@@ -75,6 +78,17 @@ public:
     void addInputHandler(InputHandler& handler);
     /// Polled every step: when it becomes true the run ends cleanly (Ctrl-C).
     void setStopFlag(const std::atomic<bool>* flag);
+    /// Opens the input instead of te::makeFrameSource() when it returns a
+    /// source (nullptr: the usual one) — how the browser build supplies its
+    /// camera for input.mode = camera. Call before setup().
+    using SourceFactory = std::function<std::unique_ptr<FrameSource>(const InputOptions&)>;
+    void setSourceFactory(SourceFactory factory);
+    /// For frames already on the GPU (the browser camera's texture): called
+    /// by drawBackground() when render() did not draw on image(); returning
+    /// true means it gave `background` the picture (Background::showTexture)
+    /// and nothing is uploaded.
+    using BackgroundSupplier = std::function<bool(const Frame&, Background&)>;
+    void setBackgroundSupplier(BackgroundSupplier supplier);
 
     /// setup(), step() until false, finish(); returns 0. Throws te::Error.
     int run();

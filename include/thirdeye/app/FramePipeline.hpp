@@ -49,6 +49,9 @@ public:
     /// stays valid (and untouched by the worker) until the next call. After
     /// an item with `end` set, every call returns that item again.
     const Item& next();
+    /// The same without waiting: nullptr when the worker has not finished
+    /// the next frame yet (the item from the last call stays valid then).
+    const Item* tryNext();
 
 private:
     void work();

@@ -88,6 +88,10 @@ public:
     /// Throws te::Error for a Mat that does not fit the format.
     void upload(const cv::Mat& pixels, PixelFormat format);
     void upload(const Frame& frame) { upload(frame.pixels, frame.format); }
+    /// Shows a frame that is already an RGBA texture (GL name `texture`,
+    /// `size`, rows bottom-up as the blit path keeps them), with no upload:
+    /// the browser camera's picture. The texture must outlive the draw().
+    void showTexture(unsigned texture, cv::Size size);
 
     /// Undistorts while drawing with maps from cv::initUndistortRectifyMap
     /// (CV_32FC1 x and y maps, or one CV_32FC2 map and an empty second),
@@ -136,7 +140,8 @@ private:
     cv::Mat m_rgbaFlipped;
     Texture m_planes[3]; // RGBA or Y, UV (or U), V
     TextureStreamer m_streamers[3]{TextureStreamer(2), TextureStreamer(2), TextureStreamer(2)};
-    Texture m_blitTexture; // RGBA, flipped rows
+    Texture m_blitTexture;   // RGBA, flipped rows
+    unsigned m_external = 0; // showTexture()'s texture, drawn instead of m_blitTexture
     bool m_blitReady = false;
     bool m_shaderReady = false;
     Texture m_map; // RG32F undistortion map

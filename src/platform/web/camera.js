@@ -1,0 +1,56 @@
+// The browser camera's side of te::WebCameraSource (src/platform/web/WebCamera.cpp),
+// linked with --js-library. The page (web/thirdeye.js) opens the camera and
+// sets Module.teCamera = {video, state, why, fresh, lastTime, jsMs}; these
+// functions only read the <video> and upload it: no pixel passes through
+// JavaScript (texImage2D takes the element itself).
+mergeInto(LibraryManager.library, {
+  te_camera_ready: function(why, whyBytes) {
+    var cam = Module['teCamera'];
+    if (cam && cam.video && cam.video.readyState >= 2) return 1;
+    var text = cam && cam.why ? cam.why : 'no camera is open in this page';
+    stringToUTF8(text, why, whyBytes);
+    return 0;
+  },
+
+  // A frame not taken yet: requestVideoFrameCallback sets cam.fresh where the
+  // browser has it; elsewhere a new currentTime says the same.
+  te_camera_poll: function() {
+    var cam = Module['teCamera'];
+    if (!cam || !cam.video || cam.video.readyState < 2) return 0;
+    if (cam.useFrameCallback) {
+      if (!cam.fresh) return 0;
+      cam.fresh = false;
+      return 1;
+    }
+    var t = cam.video.currentTime;
+    if (t === cam.lastTime) return 0;
+    cam.lastTime = t;
+    return 1;
+  },
+
+  te_camera_upload: function(texture, width, height) {
+    var cam = Module['teCamera'];
+    var video = cam && cam.video;
+    if (!video || video.readyState < 2) return 0;
+    var w = video.videoWidth, h = video.videoHeight;
+    if (!w || !h) return 0;
+    var t0 = performance.now();
+    var gl = GLctx;
+    gl.bindTexture(gl.TEXTURE_2D, GL.textures[texture]);
+    // Bottom-up rows, as te::Background's blit path keeps its textures.
+    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, true);
+    var tex = GL.textures[texture];
+    if (tex.teWidth === w && tex.teHeight === h) {
+      gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, gl.RGBA, gl.UNSIGNED_BYTE, video);
+    } else {
+      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, w, h, 0, gl.RGBA, gl.UNSIGNED_BYTE, video);
+      tex.teWidth = w;
+      tex.teHeight = h;
+    }
+    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+    HEAP32[width >> 2] = w;
+    HEAP32[height >> 2] = h;
+    cam.jsMs = performance.now() - t0;
+    return 1;
+  },
+});
