@@ -9,7 +9,7 @@ WERROR ?=
 PREFIX ?= $(CURDIR)/install
 THIRDEYE := $(BUILD)/apps/thirdeye/thirdeye
 
-.PHONY: all deps configure build test demo install asan fuzz format format-check docs clean
+.PHONY: all deps configure build test demo install asan fuzz format format-check docs clean web web-serve
 
 all: build
 
@@ -46,6 +46,14 @@ format:
 
 format-check:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run -Werror
+
+# The browser build: a static site in out/web/ (scripts/web-build), and a
+# local server with the headers threads need (scripts/web-serve).
+web:
+	@JOBS=$(JOBS) scripts/web-build
+
+web-serve:
+	@scripts/web-serve $(if $(PORT),--port $(PORT))
 
 clean:
 	@rm -rf build
