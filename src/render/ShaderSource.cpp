@@ -15,6 +15,10 @@ constexpr std::string_view kHeader = "#version 300 es\n"
                                      "precision highp float;\n"
                                      "precision highp int;\n"
                                      "precision highp sampler2DShadow;\n"
+                                     // ES defaults samplers to lowp: float maps (undistortion,
+                                     // depth) would lose their precision on phones.
+                                     "precision highp sampler2D;\n"
+                                     "precision highp samplerCube;\n"
                                      "#define TE_GLES 1\n";
 #else
 constexpr std::string_view kHeader = "#version 330 core\n";
