@@ -15,14 +15,13 @@ set_target_properties(thirdeye-web PROPERTIES SUFFIX ".js")
 
 # The configurations travel in thirdeye-web.data (mounted at /configs).
 set(_te_web_link
-  -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
-  -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=268435456 -sMAXIMUM_MEMORY=2147483648
+  -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sMAXIMUM_MEMORY=2147483648
   -sENVIRONMENT=web,worker
   -sINVOKE_RUN=0 -sEXIT_RUNTIME=0
   "-sEXPORTED_FUNCTIONS=_main,_te_web_markers_json,_te_web_stats_json"
   "-sEXPORTED_RUNTIME_METHODS=callMain,UTF8ToString,FS"
   "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/configs@/configs")
-if(THIRDEYE_WEB_THREADS OR CMAKE_CXX_FLAGS MATCHES "-pthread")
+if(THIRDEYE_WEB_VARIANT STREQUAL "simd-mt")
   # The pipeline's worker and the input's conversion threads start from the
   # pool: a thread made on demand would only start after the page's thread
   # yields, and joining it first would hang the page.
