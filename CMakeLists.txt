@@ -12,6 +12,16 @@ option(THIRDEYE_BUILD_TESTS "Build the tests" ON)
 option(THIRDEYE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(THIRDEYE_BUILD_APPS "Build the thirdeye program and the demos" ON)
 option(BUILD_SHARED_LIBS "Build the modules as shared libraries (default: static)" OFF)
+# The browser build (emcc; CMakePresets web-simd-mt, web-plain; cmake/ThirdEyeWeb.cmake):
+# the framework, the tracker, the demos and the portable unit tests, run
+# under node. No Python module, fuzzers, native benchmarks, `thirdeye`
+# program or install tests there.
+if(EMSCRIPTEN)
+  set(THIRDEYE_PYTHON OFF CACHE BOOL "" FORCE)
+  set(THIRDEYE_BUILD_FUZZERS OFF CACHE BOOL "" FORCE)
+  set(THIRDEYE_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)
+  set(BUILD_SHARED_LIBS OFF CACHE BOOL "" FORCE)
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -34,8 +44,21 @@ configure_file(cmake/Version.hpp.in ${PROJECT_BINARY_DIR}/include/thirdeye/core/
 # te_add_module(); adding a module is adding a folder.
 file(GLOB _te_module_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/src/*)
 list(SORT _te_module_dirs)
+# Without its platform (the web sources not written yet) the browser build
+# stops below ui, app and scene.
+set(_te_skip_modules "")
+if(EMSCRIPTEN)
+  file(GLOB _te_web_platform ${PROJECT_SOURCE_DIR}/src/platform/WebGlContext.cpp
+       ${PROJECT_SOURCE_DIR}/src/platform/web/*.cpp)
+  if(NOT _te_web_platform)
+    set(_te_skip_modules platform ui app scene)
+    message(STATUS "ThirdEye web: no src/platform/WebGlContext.cpp yet: building without "
+                   "${_te_skip_modules}")
+  endif()
+endif()
 foreach(_dir IN LISTS _te_module_dirs)
-  if(EXISTS ${_dir}/CMakeLists.txt)
+  get_filename_component(_name ${_dir} NAME)
+  if(EXISTS ${_dir}/CMakeLists.txt AND NOT _name IN_LIST _te_skip_modules)
     add_subdirectory(${_dir})
   endif()
 endforeach()
@@ -70,4 +93,6 @@ if(THIRDEYE_BUILD_FUZZERS AND EXISTS ${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
 
-include(ThirdEyeInstall)
+if(NOT EMSCRIPTEN)
+  include(ThirdEyeInstall)
+endif()

@@ -49,7 +49,19 @@ function(te_dependency_of item out)
   set(${out} "${dep}" PARENT_SCOPE)
 endfunction()
 
-if(NOT _te_finding_for_consumer)
+# What the modules link that the browser build has not: OpenCV's videoio,
+# libepoxy (WebGL2 comes from <GLES3/gl3.h>), cairo, EGL and GLFW.
+if(EMSCRIPTEN)
+  set(TE_OPENCV_VIDEOIO "")
+  set(TE_EPOXY "")
+else()
+  set(TE_OPENCV_VIDEOIO opencv_videoio)
+  set(TE_EPOXY PkgConfig::epoxy)
+endif()
+
+if(EMSCRIPTEN AND NOT _te_finding_for_consumer)
+  include(ThirdEyeWeb)
+elseif(NOT _te_finding_for_consumer)
   foreach(_te_dep Threads OpenCV glm nlohmann_json CLI11 apriltag epoxy egl cairo imgui glfw3
                   tinyobjloader TinyGLTF)
     te_find_dependency(${_te_dep} REQUIRED)

@@ -1,4 +1,7 @@
-find_package(GTest REQUIRED)
+# The browser build's GTest:: targets come with THIRDEYE_WEB_DEPS.
+if(NOT EMSCRIPTEN)
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 # Helpers every test may use (shared-data lookup, image comparison, ...).
@@ -18,9 +21,34 @@ function(te_add_test name)
   target_compile_definitions(${name} PRIVATE THIRDEYE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     THIRDEYE_BINARY_DIR="${PROJECT_BINARY_DIR}")
   te_set_warnings(${name})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+  if(EMSCRIPTEN)
+    # Run by node (the CROSSCOMPILING_EMULATOR, see CMakePresets.json), reading
+    # the real file system (NODERAWFS), so ../shared/data and the repository
+    # have the same paths as on the desktop. main() on a pthread (simd-mt), so
+    # that joining the threads it starts never waits on the thread that would
+    # have to create their workers. One CTest test per program: each node
+    # start compiles the whole module again.
+    target_link_options(${name} PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sINITIAL_MEMORY=268435456)
+    if(THIRDEYE_WEB_VARIANT STREQUAL "simd-mt")
+      target_link_options(${name} PRIVATE -sPROXY_TO_PTHREAD=1)
+    endif()
+    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS};web" TIMEOUT 1500)
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
+
+# The browser build runs the unit tests of the portable modules under node:
+# the same sources, those of them that need no GL context, video file, camera
+# or `thirdeye` program (the folders' CMakeLists.txt leave those out).
+if(EMSCRIPTEN)
+  foreach(_dir config core tracking input)
+    add_subdirectory(unit/${_dir})
+  endforeach()
+  return()
+endif()
 
 add_subdirectory(install)
 

@@ -21,7 +21,13 @@ te_set_warnings(te_demos)
 # demos::findConfig(): `thirdeye run model` from the build tree too.
 target_compile_definitions(te_demos PRIVATE THIRDEYE_SOURCE_CONFIGS="${PROJECT_SOURCE_DIR}/configs")
 # `thirdeye run` (apps/thirdeye/CmdRun.cpp) needs the registry.
-target_link_libraries(thirdeye PRIVATE te_demos)
+if(TARGET thirdeye)
+  target_link_libraries(thirdeye PRIVATE te_demos)
+endif()
+# The documents' example programs are desktop programs.
+if(EMSCRIPTEN)
+  return()
+endif()
 
 # docs/writing-a-demo.md's complete example is compiled from the document
 # itself, so the text a newcomer copies cannot rot.

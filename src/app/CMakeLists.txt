@@ -5,4 +5,4 @@ te_add_module(app
           Sink.cpp RunApp.cpp
   PUBLIC_LIBS thirdeye::config thirdeye::core thirdeye::input thirdeye::tracking
               thirdeye::platform thirdeye::render opencv_core glm::glm Threads::Threads
-  PRIVATE_LIBS CLI11::CLI11 opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d)
+  PRIVATE_LIBS CLI11::CLI11 opencv_imgproc opencv_imgcodecs ${TE_OPENCV_VIDEOIO} opencv_calib3d)

@@ -3,7 +3,9 @@
 #include <cstring>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#if !defined(__EMSCRIPTEN__)
 #include <opencv2/videoio.hpp>
+#endif
 #include <thirdeye/app/Sink.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
@@ -45,6 +47,30 @@ void writeImageFile(const std::filesystem::path& file, const cv::Mat& image,
     pending.commit();
 }
 
+#if defined(__EMSCRIPTEN__)
+} // namespace te
+
+// The browser build has no OpenCV videoio: output.video says so at once.
+namespace cv {
+class VideoWriter {};
+} // namespace cv
+
+namespace te {
+
+VideoSink::VideoSink(std::filesystem::path file, double fps, std::string codec)
+    : m_file(std::move(file)), m_pending(m_file, "output.video"), m_fps(fps),
+      m_codec(std::move(codec)) {
+    throw Error("output.video: the browser build cannot write video files ('" + m_file.string() +
+                "'); use output.images or output.still");
+}
+
+VideoSink::~VideoSink() = default;
+void VideoSink::write(const cv::Mat&) {}
+void VideoSink::close() {
+    m_closed = true;
+}
+
+#else
 VideoSink::VideoSink(std::filesystem::path file, double fps, std::string codec)
     : m_file(std::move(file)), m_pending(m_file, "output.video"), m_fps(fps > 0 ? fps : 30),
       m_codec(std::move(codec)) {
@@ -111,6 +137,8 @@ void VideoSink::close() {
     m_pending.commit();
     m_closed = true;
 }
+
+#endif
 
 std::string VideoSink::describe() const {
     return "video " + m_file.string();

@@ -1,3 +1,8 @@
+# Calibration is a desktop tool (`thirdeye calibrate`, sheets through cairo):
+# the browser build has no calib module.
+if(EMSCRIPTEN)
+  return()
+endif()
 te_add_module(calib
   SOURCES
     OutputFolder.cpp      # output paths checked before the work

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 #include <thirdeye/calib/SheetLayout.hpp>
+#include <thirdeye/config/NumberText.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
 #include <thirdeye/markers/MarkerFamily.hpp>
@@ -39,12 +40,7 @@ double floorTenth(double v) {
 }
 
 bool parseNumber(const std::string& s, double& out) {
-    if (s.empty())
-        return false;
-    const char* b = s.data();
-    const char* e = b + s.size();
-    auto r = std::from_chars(b, e, out);
-    return r.ec == std::errc() && r.ptr == e;
+    return parseDouble(s, out);
 }
 
 bool parseInt(const std::string& s, int& out) {

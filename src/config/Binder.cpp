@@ -1,15 +1,13 @@
 // Binder: the non-template parts (paths, groups, declaring one parameter).
-#include <charconv>
-#include <cstdlib>
 #include <thirdeye/config/Binder.hpp>
+#include <thirdeye/config/NumberText.hpp>
 
 namespace te {
 
 double shortestDouble(float v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf - 1, v);
-    *r.ptr = '\0';
-    return std::strtod(buf, nullptr);
+    double d = v;
+    parseDouble(shortestText(v), d); // always reads: the text is a finite number
+    return d;
 }
 
 std::string Binder::path(std::string_view name) const {

@@ -1,5 +1,6 @@
 te_add_module(config
   SOURCES
+    NumberText.cpp      # doubles to and from text (from_chars/to_chars on strtod)
     Value.cpp           # Value, scalar syntax (Scalar.hpp)
     Lexer.cpp           # .plf tokens
     Parser.cpp          # tokens -> tree

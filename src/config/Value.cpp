@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <system_error>
+#include <thirdeye/config/NumberText.hpp>
 #include <thirdeye/config/Value.hpp>
 #include <thirdeye/core/Error.hpp>
 
@@ -164,8 +165,7 @@ bool classifyBare(std::string_view text, Value& out, std::string& error) {
     if (looksFloat(text)) {
         const auto digits = unsign(text);
         double v = 0;
-        const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-        if (r.ec != std::errc() || r.ptr != digits.data() + digits.size() || !std::isfinite(v)) {
+        if (!parseDouble(digits, v) || !std::isfinite(v)) {
             error =
                 "number " + std::string(text) + " is out of the range of a double-precision float";
             return false;
@@ -178,9 +178,7 @@ bool classifyBare(std::string_view text, Value& out, std::string& error) {
 }
 
 std::string formatNumber(double v) {
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
+    return shortestText(v);
 }
 
 std::string formatFloat(double v) {

@@ -9,5 +9,5 @@ te_add_module(effects
     gl/ShadowMap.cpp gl/ShadowCatcher.cpp gl/LitPass.cpp gl/ScreenCopy.cpp
     gl/EnvironmentCube.cpp gl/RefractionRenderer.cpp
   PUBLIC_LIBS thirdeye::render thirdeye::config thirdeye::input thirdeye::core opencv_core glm::glm
-  PRIVATE_LIBS PkgConfig::epoxy opencv_imgproc)
+  PRIVATE_LIBS ${TE_EPOXY} opencv_imgproc)
 target_include_directories(te_effects PRIVATE ${PROJECT_SOURCE_DIR}/src) # <render/Gl.hpp>

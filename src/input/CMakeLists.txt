@@ -1,3 +1,9 @@
+# OpenCV's videoio (FFmpeg, V4L2) is not in the browser build, where
+# input.mode = video and camera say so (makeFrameSource).
+set(_te_videoio_sources VideoSource.cpp CameraSource.cpp)
+if(EMSCRIPTEN)
+  set(_te_videoio_sources "")
+endif()
 te_add_module(input
   SOURCES
     PixelFormat.cpp
@@ -16,14 +22,13 @@ te_add_module(input
     SyntheticScene.cpp
     FrameSource.cpp
     ImageListSource.cpp
-    VideoSource.cpp
     LiveSource.cpp
-    CameraSource.cpp
     SyntheticSource.cpp
     PrefetchSource.cpp
     InputOptions.cpp
+    ${_te_videoio_sources}
   PUBLIC_LIBS thirdeye::core opencv_core
-  PRIVATE_LIBS thirdeye::config thirdeye::markers opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d
+  PRIVATE_LIBS thirdeye::config thirdeye::markers opencv_imgproc opencv_imgcodecs ${TE_OPENCV_VIDEOIO} opencv_calib3d
     opencv_aruco Threads::Threads)
 
 # The per-pixel loops (conversion kernels; the synthetic scene's rays, table,

@@ -10,7 +10,8 @@ bool ownsPixelsExclusively(const Frame& frame) {
     if (!m.u)
         return m.data == nullptr; // user-allocated data is never ours to recycle
     // OpenCV changes refcount atomically; read it the same way.
-    return std::atomic_ref<int>(m.u->refcount).load(std::memory_order_acquire) == 1;
+    // (The builtin, not std::atomic_ref: libc++ 13, the browser build's, lacks it.)
+    return __atomic_load_n(&m.u->refcount, __ATOMIC_ACQUIRE) == 1;
 }
 
 bool FrameMailbox::publish(Frame& frame) {

@@ -2,12 +2,16 @@
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/config/Schema.hpp>
 #include <thirdeye/core/Error.hpp>
+#if !defined(__EMSCRIPTEN__)
 #include <thirdeye/input/CameraSource.hpp>
+#endif
 #include <thirdeye/input/ImageListSource.hpp>
 #include <thirdeye/input/InputOptions.hpp>
 #include <thirdeye/input/PrefetchSource.hpp>
 #include <thirdeye/input/SyntheticSource.hpp>
+#if !defined(__EMSCRIPTEN__)
 #include <thirdeye/input/VideoSource.hpp>
+#endif
 #include <thirdeye/markers/Dictionary.hpp>
 
 namespace te {
@@ -171,6 +175,15 @@ InputOptions inputOptions(const ParameterList& pl) {
 std::unique_ptr<FrameSource> makeFrameSource(const InputOptions& o) {
     std::unique_ptr<FrameSource> source;
     switch (o.mode) {
+#if defined(__EMSCRIPTEN__)
+    // The browser build has no OpenCV videoio (FFmpeg, V4L2).
+    case InputOptions::Mode::Camera:
+        throw Error("input.mode = camera: this build has no camera source (the browser's camera "
+                    "is not available here); use input.mode = synthetic or image");
+    case InputOptions::Mode::Video:
+        throw Error("input.mode = video: the browser build cannot read video files ('" +
+                    o.videoFile + "'); use input.mode = image or synthetic");
+#else
     case InputOptions::Mode::Camera:
         source = std::make_unique<CameraSource>(
             CameraOptions{o.cameraIndex, o.size, o.fps, o.cameraTimeout, o.onError});
@@ -178,6 +191,7 @@ std::unique_ptr<FrameSource> makeFrameSource(const InputOptions& o) {
     case InputOptions::Mode::Video:
         source = std::make_unique<VideoSource>(VideoOptions{o.videoFile, o.loop, o.onError});
         break;
+#endif
     case InputOptions::Mode::Image:
         source = std::make_unique<ImageListSource>(
             ImageListOptions{o.imageList, o.loop, o.imageRepeat, o.fps, o.onError});
@@ -194,8 +208,14 @@ std::unique_ptr<FrameSource> makeFrameSource(const InputOptions& o) {
     source->setOnError(o.onError);
     if (o.mode != InputOptions::Mode::Synthetic)
         source->setOutputFormat(o.pixelFormat);
-    // A camera already captures on its own thread.
-    if (o.prefetch && o.mode != InputOptions::Mode::Camera)
+    // A camera already captures on its own thread; a build without threads
+    // (the browser's plain variant) reads on the caller's.
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+    constexpr bool canPrefetch = false;
+#else
+    constexpr bool canPrefetch = true;
+#endif
+    if (canPrefetch && o.prefetch && o.mode != InputOptions::Mode::Camera)
         source = std::make_unique<PrefetchSource>(std::move(source));
     return source;
 }

@@ -5,6 +5,11 @@
 namespace te::detail {
 
 ThreadPool::ThreadPool(int workers) {
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+    // A build without threads (the browser's plain variant): the caller runs
+    // every task itself.
+    workers = 0;
+#endif
     m_threads.reserve(workers > 0 ? workers : 0);
     for (int i = 0; i < workers; ++i)
         m_threads.emplace_back([this] { workerLoop(); });

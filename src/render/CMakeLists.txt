@@ -20,5 +20,5 @@ te_add_module(render
     MeshData.cpp Mesh.cpp ModelData.cpp ModelGltf.cpp Model.cpp
     RenderOptions.cpp
   PUBLIC_LIBS thirdeye::core thirdeye::config thirdeye::input opencv_core glm::glm
-  PRIVATE_LIBS PkgConfig::epoxy opencv_imgproc opencv_imgcodecs
+  PRIVATE_LIBS ${TE_EPOXY} opencv_imgproc opencv_imgcodecs
                tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)

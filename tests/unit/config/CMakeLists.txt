@@ -1,7 +1,7 @@
 te_add_test(te_config_tests
   SOURCES ThesisExamplesTest.cpp ParameterListTest.cpp ValueTest.cpp RoundTripTest.cpp
           SyntaxErrorTest.cpp GetErrorTest.cpp SchemaTest.cpp LoadConfigurationTest.cpp
-          BinderTest.cpp
+          BinderTest.cpp NumberTextTest.cpp
   LIBS thirdeye::config
   LABELS unit)
 

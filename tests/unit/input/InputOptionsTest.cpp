@@ -7,7 +7,9 @@
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/config/Schema.hpp>
 #include <thirdeye/core/Error.hpp>
+#if !defined(__EMSCRIPTEN__)
 #include <thirdeye/input/CameraSource.hpp>
+#endif
 #include <thirdeye/input/ImageListSource.hpp>
 #include <thirdeye/input/InputOptions.hpp>
 #include <thirdeye/input/PrefetchSource.hpp>
@@ -161,6 +163,16 @@ TEST(InputOptions, FactoryChoosesTheSourceByMode) {
 
     o.mode = te::InputOptions::Mode::Video;
     o.videoFile = "/nonexistent/clip.mp4";
+#if defined(__EMSCRIPTEN__)
+    // The browser build has no videoio: both modes say so.
+    EXPECT_EQ(errorOf([&] { te::makeFrameSource(o); }),
+              "input.mode = video: the browser build cannot read video files "
+              "('/nonexistent/clip.mp4'); use input.mode = image or synthetic");
+    o.mode = te::InputOptions::Mode::Camera;
+    EXPECT_EQ(errorOf([&] { te::makeFrameSource(o); }),
+              "input.mode = camera: this build has no camera source (the browser's camera is "
+              "not available here); use input.mode = synthetic or image");
+#else
     EXPECT_EQ(errorOf([&] { te::makeFrameSource(o); }),
               "input.videofile: cannot open '/nonexistent/clip.mp4': no such file");
 
@@ -170,6 +182,7 @@ TEST(InputOptions, FactoryChoosesTheSourceByMode) {
         EXPECT_EQ(errorOf([&] { te::makeFrameSource(o); }),
                   "no camera at index 9: /dev/video9 does not exist");
     }
+#endif
 }
 
 TEST(InputOptions, FactoryOpensTheImageListInTheRequestedFormat) {
