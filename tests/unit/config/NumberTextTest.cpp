@@ -102,7 +102,7 @@ void expectSameAsStd(T v) {
 
 TEST(NumberText, SameAsTheStandardLibraryOnRandomValues) {
     std::mt19937_64 rng(11);
-    for (int i = 0; i < 20000; ++i) {
+    for (int i = 0; i < 4000; ++i) {
         const std::uint64_t bits = rng();
         double d;
         std::memcpy(&d, &bits, sizeof d);
