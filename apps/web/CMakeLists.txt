@@ -5,11 +5,14 @@ if(NOT EMSCRIPTEN)
   return()
 endif()
 
-add_executable(thirdeye-web main.cpp WebBench.cpp
+add_executable(thirdeye-web main.cpp WebBench.cpp HeaderLibraries.cpp
   ${PROJECT_SOURCE_DIR}/apps/thirdeye/bench/BenchApp.cpp)
+# Third-party code compiled as it is: its warnings are not ours.
+set_source_files_properties(HeaderLibraries.cpp PROPERTIES COMPILE_OPTIONS -w)
 target_include_directories(thirdeye-web PRIVATE ${PROJECT_SOURCE_DIR}/apps/thirdeye) # <bench/...>
 target_link_libraries(thirdeye-web PRIVATE te_demos thirdeye::app thirdeye::platform
-  thirdeye::effects thirdeye::render thirdeye::input thirdeye::core)
+  thirdeye::effects thirdeye::render thirdeye::input thirdeye::core
+  tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)
 te_set_warnings(thirdeye-web)
 set_target_properties(thirdeye-web PROPERTIES SUFFIX ".js")
 
