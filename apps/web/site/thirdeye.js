@@ -198,14 +198,15 @@
   }
 
   // ---- stats overlay --------------------------------------------------------
+  var runtimeReady = false; // the exports exist only once the module is initialised
   function readJson(fn) {
-    if (!window.Module || !Module[fn]) return null;
+    if (!runtimeReady || !window.Module || !Module[fn]) return null;
     return JSON.parse(Module.UTF8ToString(Module[fn]()));
   }
   te.markers = function () { return readJson('_te_web_markers_json') || []; };
   te.stats = function () {
     var s = readJson('_te_web_stats_json') || {};
-    var cam = Module.teCamera;
+    var cam = window.Module && Module.teCamera;
     if (cam) s.js = { perCameraFrameMs: cam.callbackMs + cam.jsMs, uploadMs: cam.jsMs,
       callbackMs: cam.callbackMs, videoFrames: cam.frames };
     return s;
@@ -236,7 +237,7 @@
       locateFile: function (path) { return dir + path; },
       print: function (t) { console.log(t); },
       printErr: function (t) { console.warn(t); },
-      onRuntimeInitialized: function () { onReadyToRun(variant); },
+      onRuntimeInitialized: function () { runtimeReady = true; onReadyToRun(variant); },
       teOnError: showError,
       teOnStatus: function (t) { setText('status', t); },
       teOnReady: function () { started = true; resolveReady(te); },
