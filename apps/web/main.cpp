@@ -101,7 +101,8 @@ void runDemo(const WebArguments& a) {
             app->addOverride("tracker.calibrationfile=" + quoted(a.calibration));
         } catch (const te::Error& e) {
             te::webReportError("calibration '" + name + "': " + e.what() +
-                               "; using the generic camera from tracker.fov");
+                                   "; using the generic camera from tracker.fov",
+                               false);
         }
     }
     bool pipelineAsked = false;

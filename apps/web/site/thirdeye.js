@@ -22,12 +22,13 @@
   function $(id) { return document.getElementById(id); }
   function setText(id, text) { var e = $(id); if (e) e.textContent = text; }
 
-  function showError(text) {
+  // fatal (the default): the program stopped, so a pending ready rejects.
+  function showError(text, fatal) {
     te.error = text;
     var e = $('error');
     if (e) { e.textContent = text; e.hidden = false; }
     console.error(text);
-    if (!started) rejectReady(new Error(text));
+    if (!started && fatal !== false) rejectReady(new Error(text));
   }
   function showNotice(html) {
     var n = $('notice');
@@ -192,7 +193,7 @@
       return new Uint8Array(await r.arrayBuffer());
     } catch (e) {
       showError("calibration '" + url + "': cannot load it (" + e.message +
-        '); using the generic camera from tracker.fov');
+        '); using the generic camera from tracker.fov', false);
       return null;
     }
   }

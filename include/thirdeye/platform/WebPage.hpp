@@ -15,8 +15,10 @@ namespace te {
 /// Calls `frame` once per animation frame (requestAnimationFrame) until it
 /// returns false. Returns immediately; the page keeps the program alive.
 void webRunMainLoop(std::function<bool()> frame);
-/// The page's error element (id "error") and console.error.
-void webReportError(const std::string& text);
+/// The page's error element (id "error") and console.error. `fatal`: the
+/// program stopped (window.thirdeye.ready rejects if it was not ready yet);
+/// otherwise it goes on (a bad calibration file: the generic camera is used).
+void webReportError(const std::string& text, bool fatal = true);
 /// A line of status text for the page (what runs, which variant).
 void webReportStatus(const std::string& text);
 /// The program is set up and draws: resolves window.thirdeye.ready.

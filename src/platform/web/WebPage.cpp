@@ -5,10 +5,10 @@
 #include <utility>
 
 // The page's hooks (web/thirdeye.js); called from the browser thread only.
-EM_JS(void, te_page_error, (const char* text), {
+EM_JS(void, te_page_error, (const char* text, int fatal), {
     var t = UTF8ToString(text);
     if (Module['teOnError'])
-        Module['teOnError'](t);
+        Module['teOnError'](t, fatal != 0);
     else
         console.error(t);
 });
@@ -46,8 +46,8 @@ void webRunMainLoop(std::function<bool()> frame) {
     emscripten_set_main_loop_arg(&frameCallback, owned, 0, 0);
 }
 
-void webReportError(const std::string& text) {
-    te_page_error(text.c_str());
+void webReportError(const std::string& text, bool fatal) {
+    te_page_error(text.c_str(), fatal ? 1 : 0);
 }
 
 void webReportStatus(const std::string& text) {
