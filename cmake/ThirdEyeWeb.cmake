@@ -45,6 +45,18 @@ if(NOT CMAKE_CXX_LINKER_LAUNCHER)
 endif()
 
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
+# A prefix whose OpenCV names a library file that is missing (an outdated or
+# interrupted scripts/web-deps) fails here, not in the middle of linking.
+foreach(_m core imgproc imgcodecs calib3d aruco)
+  get_target_property(_libs opencv_${_m} INTERFACE_LINK_LIBRARIES)
+  foreach(_l IN LISTS _libs)
+    string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" _l "${_l}")
+    if(IS_ABSOLUTE "${_l}" AND NOT EXISTS "${_l}")
+      message(FATAL_ERROR "THIRDEYE_WEB_DEPS: OpenCV's opencv_${_m} links ${_l}, which is "
+                          "missing: rebuild the prefix (scripts/web-deps ${THIRDEYE_WEB_VARIANT})")
+    endif()
+  endforeach()
+endforeach()
 
 # The names the modules link natively, standing for the prefix's libraries.
 function(_te_web_target name)
