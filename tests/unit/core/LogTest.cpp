@@ -39,6 +39,11 @@ TEST(Log, CaptureRestoresThePreviousSink) {
 }
 
 TEST(Log, AnEmptySinkIsStandardErrorAgain) {
+#if defined(__EMSCRIPTEN__)
+    // GoogleTest captures stderr by redirecting file descriptor 2; emcc's
+    // stderr is node's, which that does not reach.
+    GTEST_SKIP() << "CaptureStderr cannot capture stderr under emscripten";
+#endif
     const te::LogSink before = te::setLogSink({});
     {
         te::LogCapture cap;

@@ -152,6 +152,12 @@ struct BaselineOpenCv {
 };
 
 TEST(SyntheticFrameHash, FramesAreUnchanged) {
+#if defined(__EMSCRIPTEN__)
+    // The hashes are the desktop's bytes (glibc's libm, Debian's OpenCV and
+    // libjpeg); the browser build's musl libm and its own OpenCV differ in
+    // last bits. SyntheticSceneTest checks the web frames' geometry.
+    GTEST_SKIP() << "frame hashes are recorded for the x86-64 desktop build";
+#endif
     const BaselineOpenCv baseline;
     for (const Case& c : cases()) {
         te::SyntheticScene scene(c.options);
