@@ -93,6 +93,10 @@ public:
     void upload(const Frame& frame) {
         upload(frame.pixels, frame.format);
     } ///< upload(pixels, format)
+    /// Shows a frame that is already an RGBA texture (GL name `texture`,
+    /// `size`, rows bottom-up as the blit path keeps them), with no upload:
+    /// the browser camera's picture. The texture must outlive the draw().
+    void showTexture(unsigned texture, cv::Size size);
 
     /// Undistorts while drawing with maps from cv::initUndistortRectifyMap
     /// (CV_32FC1 x and y maps, or one CV_32FC2 map and an empty second),
@@ -146,6 +150,10 @@ private:
     Texture m_planes[3]; ///< RGBA or Y, UV (or U), V
     TextureStreamer m_streamers[3]{TextureStreamer(2), TextureStreamer(2), TextureStreamer(2)};
     Texture m_blitTexture; ///< RGBA, flipped rows
+    /// Shows a frame that is already an RGBA texture (GL name `texture`,
+    /// `size`, rows bottom-up as the blit path keeps them), with no upload:
+    /// the browser camera's picture. The texture must outlive the draw().
+    void showTexture(unsigned texture, cv::Size size);
     bool m_blitReady = false;
     bool m_shaderReady = false;
     Texture m_map; ///< RG32F undistortion map
