@@ -33,3 +33,10 @@ foreach(_dir IN LISTS _te_test_dirs)
   endif()
 endforeach()
 add_subdirectory(hostile) # bad and malicious inputs (issue 14)
+# The browser build's end-to-end tests in headless Chromium (tests/web):
+# registered when the site exists at configure time (out/web/index.html,
+# from `make web`) or when asked for with THIRDEYE_WEB_TESTS=ON.
+option(THIRDEYE_WEB_TESTS "Register the headless-Chromium tests of out/web even before it is built" OFF)
+if(NOT EMSCRIPTEN AND (THIRDEYE_WEB_TESTS OR EXISTS ${PROJECT_SOURCE_DIR}/out/web/index.html))
+  add_subdirectory(web)
+endif()

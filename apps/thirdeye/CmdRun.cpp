@@ -45,10 +45,11 @@ Command addRunCommand(CLI::App& app) {
                        ->check(CLI::PositiveNumber);
     cmd->add_flag("--headless", a->headless,
                   "Render off-screen through EGL, without a window (screen.mode = headless)");
-    auto* output = cmd->add_option(
-        "--output", a->output,
-        "Write a video (.mp4/.avi/.mkv), a still of the last frame (.png), or a PNG sequence "
-        "(a pattern with %d, e.g. out/f%04d.png)");
+    auto* output = cmd->add_option("--output", a->output,
+                                   "Write a video (.mp4/.avi/.mkv, or .y4m uncompressed), a still "
+                                   "of the last frame (.png), or "
+                                   "a PNG sequence "
+                                   "(a pattern with %d, e.g. out/f%04d.png)");
     cmd->add_option("--demo", a->demo, "Demo to run, instead of the configuration's `demo`");
     cmd->add_flag("--list-demos", a->list, "List the demos and exit");
 

@@ -225,7 +225,7 @@ void App::openOutputs() {
         double fps = o.fps;
         if (fps <= 0)
             fps = d->source->info().fps;
-        d->sinks.push_back(std::make_unique<VideoSink>(o.video, fps > 0 ? fps : 30, o.codec));
+        d->sinks.push_back(openVideoSink(o.video, fps > 0 ? fps : 30, o.codec));
     }
     if (!o.images.empty())
         d->sinks.push_back(std::make_unique<ImageSequenceSink>(o.images));

@@ -34,17 +34,19 @@ std::vector<std::string> AppArguments::allOverrides() const {
             }
             return q + "\"";
         };
-        if (ext == ".mp4" || ext == ".avi" || ext == ".mkv" || ext == ".mov")
+        if (ext == ".mp4" || ext == ".avi" || ext == ".mkv" || ext == ".mov" || ext == ".y4m")
             out.push_back("output.video=" + quoted());
         else if ((ext == ".png" || ext == ".jpg") && path.find('%') != std::string::npos)
             out.push_back("output.images=" + quoted());
         else if (ext == ".png" || ext == ".jpg")
             out.push_back("output.still=" + quoted());
         else
-            throw Error("--output '" + path +
-                        "': unknown kind of file; use .mp4, .avi, .mkv or .mov for a video, .png "
-                        "for a still of the last frame, or a pattern with %d (frame_%04d.png) for "
-                        "a PNG sequence");
+            throw Error(
+                "--output '" + path +
+                "': unknown kind of file; use .mp4, .avi, .mkv or .mov for a video (.y4m for "
+                "uncompressed YUV4MPEG2), .png "
+                "for a still of the last frame, or a pattern with %d (frame_%04d.png) for "
+                "a PNG sequence");
     }
     return out;
 }

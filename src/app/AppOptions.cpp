@@ -42,7 +42,8 @@ void describe(Binder& b, AppOptions& o) {
     auto out = b.group("output", "Files written while running (each to a temporary name, "
                                  "renamed when complete)");
     out.field("video", &o.output.video,
-              "Video file of every rendered frame (.mp4, .avi, .mkv); empty = none");
+              "Video file of every rendered frame (.mp4, .avi, .mkv; .y4m: uncompressed "
+              "YUV4MPEG2, output.codec unused); empty = none");
     out.field("codec", &o.output.codec, "FOURCC of the video codec (4 characters, e.g. mp4v, MJPG)")
         .validate(
             [](const Value& v) -> std::optional<std::string> {

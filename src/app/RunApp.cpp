@@ -63,7 +63,7 @@ int runApp(App& app, int argc, char** argv) {
         cli.add_option("--frames", frames, "Stop after N frames")->check(CLI::PositiveNumber);
     cli.add_flag("--headless", args.headless, "Render without a window (EGL)");
     auto* outputOpt = cli.add_option("--output", output,
-                                     "Write a video (.mp4/.avi/.mkv), a still (.png) or a PNG "
+                                     "Write a video (.mp4/.avi/.mkv/.y4m), a still (.png) or a PNG "
                                      "sequence (pattern with %d)");
     try {
         cli.parse(argc, argv);

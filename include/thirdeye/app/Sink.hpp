@@ -1,5 +1,6 @@
 // Sink: where rendered frames go besides the window — a video file
-// (cv::VideoWriter) or a PNG sequence. Chosen by the `output` group.
+// (cv::VideoWriter), an uncompressed YUV4MPEG2 file (.y4m, written by
+// ThirdEye itself) or a PNG sequence. Chosen by the `output` group.
 //
 // Files never pose as results before they are complete: a video is written
 // under a temporary name ("demo.partial.mp4") and renamed when close()
@@ -11,8 +12,11 @@
 //   te::VideoSink video("out/demo.mp4", 30, "mp4v");
 //   video.write(bgr);            // opens on the first frame, with its size
 //   video.close();               // out/demo.mp4 now exists, complete
+//
+//   auto sink = te::openVideoSink("out/cam.y4m", 30, "mp4v"); // a Y4mSink (codec unused)
 #pragma once
 
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <opencv2/core/mat.hpp>
@@ -56,6 +60,49 @@ private:
     std::int64_t m_frames = 0;
     bool m_closed = false;
 };
+
+/// YUV4MPEG2 (.y4m), the file Chromium's fake camera plays
+/// (--use-file-for-fake-video-capture): header
+/// "YUV4MPEG2 W<w> H<h> F<num>:<den> Ip A1:1 C420jpeg XCOLORRANGE=LIMITED",
+/// then per frame "FRAME\n", the Y plane (w x h) and the Cb and Cr planes
+/// (ceil(w/2) x ceil(h/2), each the mean of a 2x2 block, hence C420jpeg's
+/// centred chroma). Colours are BT.709 limited range (Y 16..235, Cb/Cr
+/// 16..240), which is how Chromium (and ffmpeg, told by XCOLORRANGE) reads
+/// such files, so a player shows the original RGB to within rounding.
+/// Every write is checked; the file is written under its temporary name and
+/// renamed by close(), so a failed run keeps the previous file.
+class Y4mSink final : public Sink {
+public:
+    /// Checks at once that `file` can be written (creating its directory).
+    Y4mSink(std::filesystem::path file, double fps);
+    ~Y4mSink() override;
+    void write(const cv::Mat& bgr) override;
+    void close() override;
+    std::string describe() const override { return "video " + m_file.string(); }
+    std::int64_t framesWritten() const { return m_frames; }
+
+    /// The header line (with its '\n') for a `size` frame at `fps`
+    /// (30 when fps <= 0; 29.97 is written as 30000:1001).
+    static std::string header(cv::Size size, double fps);
+    /// One frame's planes (Y, Cb, Cr) in the layout above.
+    static std::string planes(const cv::Mat& bgr);
+
+private:
+    std::filesystem::path m_file;
+    PendingFile m_pending;
+    double m_fps;
+    std::FILE* m_out = nullptr;
+    cv::Size m_size;
+    std::int64_t m_frames = 0;
+    bool m_closed = false;
+    std::string m_buffer; // one frame's planes, reused
+    void put(const std::string& bytes);
+};
+
+/// The sink for output.video: a Y4mSink for a .y4m file (`codec` unused),
+/// else a VideoSink.
+std::unique_ptr<Sink> openVideoSink(const std::filesystem::path& file, double fps,
+                                    const std::string& codec);
 
 class ImageSequenceSink final : public Sink {
 public:

@@ -1,0 +1,413 @@
+// End-to-end tests of the browser build (out/web) in headless Chromium.
+//
+//   node tests/web/e2e.mjs --thirdeye build/release/apps/thirdeye/thirdeye \
+//       --truth build/release/tests/web/te_web_truth [--site out/web] \
+//       [--case camera] [--screenshots docs/images] [--keep]
+//
+// The desktop build makes the fixtures in a temporary folder: the fake
+// camera file (cam.y4m, `thirdeye run ... --output cam.y4m` on the synthetic
+// table with a static camera, through the .y4m sink), the scene's ground
+// truth for it (te_web_truth) and the desktop render of the shadow demo on
+// the same frame (desk.png). Then each case opens a page of the site served
+// on 127.0.0.1 with COOP/COEP and checks what the page reports through
+// window.thirdeye (ready, markers(), stats(), error) and shows (#error, the
+// canvas). Prints "ok - <case>" / "not ok - <case>: <why>"; exits 1 when a
+// case failed. --screenshots writes the pages' pictures for the docs.
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { PNG } from 'pngjs';
+import { launch, openPage } from './chromium.mjs';
+import { serve } from './serve.mjs';
+
+const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
+
+// ---- arguments ---------------------------------------------------------
+const opt = { site: join(ROOT, 'out/web'), cases: [], screenshots: null, keep: false,
+  thirdeye: process.env.THIRDEYE_CLI ?? join(ROOT, 'build/release/apps/thirdeye/thirdeye'),
+  truth: process.env.THIRDEYE_WEB_TRUTH ?? join(ROOT, 'build/release/tests/web/te_web_truth') };
+for (let i = 2; i < process.argv.length; ++i) {
+  const a = process.argv[i], v = () => process.argv[++i];
+  if (a === '--site') opt.site = resolve(v());
+  else if (a === '--thirdeye') opt.thirdeye = resolve(v());
+  else if (a === '--truth') opt.truth = resolve(v());
+  else if (a === '--case') opt.cases.push(v());
+  else if (a === '--screenshots') opt.screenshots = resolve(v());
+  else if (a === '--keep') opt.keep = true;
+  else { console.error(`e2e.mjs: unknown argument '${a}'`); process.exit(2); }
+}
+for (const [what, path] of [['the site (make web)', join(opt.site, 'index.html')],
+  ['the desktop thirdeye (make build)', opt.thirdeye], ['te_web_truth (make build)', opt.truth]]) {
+  if (!existsSync(path)) { console.error(`e2e.mjs: ${what} not found: ${path}`); process.exit(2); }
+}
+
+// ---- the scene every case uses ------------------------------------------
+// The shadow demo's table (configs/shadow.plf's input is configs/simple.plf's
+// plus an orbit): a static camera, so every frame of the fake camera shows
+// the same geometry and one ground truth holds for whatever frame the page
+// is at; no spin and no light estimate, so desktop and page draw the same.
+const STATIC = 'input.synthetic.trajectory.mode=static';
+const SAME_DRAWING = ['scene.spin=0', 'light.estimate=false'];
+const TIMEOUT = 90000; // ms per wait: the WASM tracker on SwiftShader is slow to start
+
+const work = mkdtempSync(join(tmpdir(), 'thirdeye-web-e2e-'));
+const F = (name) => join(work, name);
+
+function thirdeye(args) {
+  return execFileSync(opt.thirdeye, args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+}
+
+// The error text `thirdeye run` prints for `--set kv` (its last line, less
+// the program's prefix): what the page must show for `?set=kv`.
+function desktopError(kv) {
+  try {
+    thirdeye(['run', 'configs/shadow.plf', '--headless', '--frames', '1', '--set', kv]);
+  } catch (e) {
+    const lines = String(e.stderr).trim().split('\n').filter(Boolean);
+    return lines[lines.length - 1].replace(/^(thirdeye: )?(error: )?/, '');
+  }
+  throw new Error(`thirdeye run --set ${kv} did not fail`);
+}
+
+function makeFixtures() {
+  // 30 frames (1 s) of the table, nothing drawn on it: the simple demo draws
+  // only on markers found, and the tracker is told to report an id the
+  // scene does not have.
+  thirdeye(['run', 'configs/simple.plf', '--headless', '--frames', '30', '--set', STATIC,
+    '--set', 'tracker.ids=[249]', '--output', F('cam.y4m')]);
+  const truth = JSON.parse(execFileSync(opt.truth,
+    ['configs/shadow.plf', STATIC, '--frame', '0', '--png', F('raw.png')], { cwd: ROOT, encoding: 'utf8' }));
+  thirdeye(['run', 'configs/shadow.plf', '--headless', '--frames', '1', '--set', STATIC,
+    ...SAME_DRAWING.flatMap((s) => ['--set', s]), '--output', F('desk.png')]);
+  return truth;
+}
+
+// ---- images --------------------------------------------------------------
+const readPng = (buf) => PNG.sync.read(buf);
+function pngFile(path) { return readPng(readFileSync(path)); }
+
+// Per-pixel largest channel difference of two same-size RGBA images.
+function diff(a, b) {
+  if (a.width !== b.width || a.height !== b.height)
+    throw new Error(`images differ in size: ${a.width}x${a.height} and ${b.width}x${b.height}`);
+  const d = new Uint8Array(a.width * a.height);
+  for (let i = 0; i < d.length; ++i) {
+    const j = 4 * i;
+    d[i] = Math.max(Math.abs(a.data[j] - b.data[j]), Math.abs(a.data[j + 1] - b.data[j + 1]),
+      Math.abs(a.data[j + 2] - b.data[j + 2]));
+  }
+  return d;
+}
+function greyStd(img) {
+  let s = 0, s2 = 0; const n = img.width * img.height;
+  for (let i = 0; i < n; ++i) { const g = img.data[4 * i + 1]; s += g; s2 += g * g; }
+  return Math.sqrt(Math.max(0, s2 / n - (s / n) ** 2));
+}
+
+// The canvas as drawn, at its own resolution (the clip is scaled so one
+// screenshot pixel is one canvas pixel whatever the CSS size).
+async function canvasShot(page) {
+  const box = await page.evaluate(() => {
+    const c = document.getElementById('canvas');
+    const r = c.getBoundingClientRect();
+    return { x: r.left + scrollX, y: r.top + scrollY, width: r.width, height: r.height, w: c.width, h: c.height };
+  });
+  const buf = await page.screenshot({ type: 'png', captureBeyondViewport: true,
+    clip: { x: box.x, y: box.y, width: box.width, height: box.height, scale: box.w / box.width } });
+  const img = readPng(buf);
+  return { img, buf, canvas: [box.w, box.h] };
+}
+
+// ---- page helpers -------------------------------------------------------
+// Records every camera stream the page opens, so a case can stop it.
+const HOOK = () => {
+  window.__teStreams = [];
+  const md = navigator.mediaDevices;
+  if (md && md.getUserMedia) {
+    const real = md.getUserMedia.bind(md);
+    md.getUserMedia = async (c) => { const s = await real(c); window.__teStreams.push(s); return s; };
+  }
+};
+
+async function open(browser, path, o = {}) {
+  const r = await openPage(browser, server.url + path, { ...o, beforeLoad: HOOK });
+  return r;
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+async function until(what, fn, timeout = TIMEOUT) {
+  const t0 = Date.now();
+  let last;
+  while (Date.now() - t0 < timeout) {
+    try { last = await fn(); if (last) return last; } catch (e) { last = e; }
+    await sleep(250);
+  }
+  throw new Error(`timed out after ${timeout / 1000} s waiting for ${what}${last instanceof Error ? ` (${last.message})` : ''}`);
+}
+const errorText = (page) => page.evaluate(() =>
+  (document.getElementById('error')?.innerText ?? '').trim() || (window.thirdeye?.error ?? ''));
+const ready = (page) => page.evaluate(() => Promise.race([
+  window.thirdeye.ready.then(() => 'ready', (e) => `rejected: ${e?.message ?? e}`),
+  new Promise((r) => setTimeout(() => r('pending'), 1000))]));
+async function waitReady(page) {
+  await until('window.thirdeye', () => page.evaluate(() => !!window.thirdeye));
+  return until('thirdeye.ready', async () => { const r = await ready(page); return r === 'pending' ? null : r; });
+}
+const markers = (page) => page.evaluate(() => window.thirdeye.markers());
+const frames = (page) => page.evaluate(() => {
+  const s = window.thirdeye.stats();
+  return s.frames ?? s.frameCount ?? null;
+});
+
+// Every marker of the truth found, each corner within `tol` px.
+function compareMarkers(found, truth, tol = 1) {
+  const problems = [];
+  const ids = truth.markers.map((m) => m.id).sort();
+  const got = found.map((m) => m.id).sort();
+  if (JSON.stringify(ids) !== JSON.stringify(got)) problems.push(`ids ${JSON.stringify(got)}, truth ${JSON.stringify(ids)}`);
+  let worst = 0;
+  for (const t of truth.markers) {
+    const m = found.find((f) => f.id === t.id);
+    if (!m) continue;
+    t.corners.forEach(([x, y], k) => {
+      const e = Math.hypot(m.corners[k][0] - x, m.corners[k][1] - y);
+      worst = Math.max(worst, e);
+      if (!(e <= tol)) problems.push(`marker ${t.id} corner ${k}: (${m.corners[k]}) is ${e.toFixed(2)} px from (${x.toFixed(2)},${y.toFixed(2)})`);
+    });
+  }
+  return { problems, worst };
+}
+
+async function shot(page, name) {
+  if (!opt.screenshots) return;
+  mkdirSync(opt.screenshots, { recursive: true });
+  await page.screenshot({ path: join(opt.screenshots, name), type: 'png' });
+  console.log(`# wrote ${join(opt.screenshots, name)}`);
+}
+
+function noConsoleErrors(log, allowed = []) {
+  const bad = log.errors.filter((e) => !allowed.some((re) => re.test(e)));
+  if (bad.length) throw new Error(`console errors: ${JSON.stringify(bad)}`);
+}
+
+const q = (sets, extra = '') => sets.map((s) => `&set=${encodeURIComponent(s)}`).join('') + extra;
+
+// ---- cases --------------------------------------------------------------
+let truth, server;
+const CASES = {
+  // (a) the shadow demo on the fake camera: ground-truth markers, the object
+  // and its shadow drawn as the desktop draws them, no console error; then
+  // a hidden tab comes back and goes on, and a camera that ends keeps the
+  // last frame with a message.
+  async camera() {
+    const { browser, close } = await launch({ camera: F('cam.y4m') });
+    try {
+      const { page, log } = await open(browser, `demo.html?demo=shadow${q(['input.mode=camera', ...SAME_DRAWING])}`);
+      const r = await waitReady(page);
+      if (r !== 'ready') throw new Error(`thirdeye.ready: ${r}; #error: ${await errorText(page)}`);
+      // Markers of a few consecutive frames, all within 1 px of the truth.
+      let cmp;
+      await until('the ground-truth markers', async () => {
+        cmp = compareMarkers(await markers(page), truth);
+        return cmp.problems.length === 0;
+      }).catch((e) => { throw new Error(`${e.message}: ${cmp?.problems.join('; ')}`); });
+      for (let i = 0; i < 5; ++i) {
+        await sleep(200);
+        const c = compareMarkers(await markers(page), truth);
+        if (c.problems.length) throw new Error(`later frame: ${c.problems.join('; ')}`);
+        cmp.worst = Math.max(cmp.worst, c.worst);
+      }
+      console.log(`# markers: ${truth.markers.length}, worst corner ${cmp.worst.toFixed(3)} px`);
+      // The picture against the desktop render of the same frame.
+      await sleep(500);
+      const { img, buf } = await canvasShot(page);
+      writeFileSync(F('page.png'), buf);
+      comparePictures(img);
+      await shot(page, 'web-shadow-camera.png');
+      noConsoleErrors(log);
+
+      // Tab hidden and visible again: frames go on.
+      const before = await frames(page);
+      const other = await browser.newPage();
+      await other.bringToFront();
+      await sleep(1000);
+      const hidden = await page.evaluate(() => document.visibilityState);
+      await page.bringToFront();
+      await other.close();
+      if (hidden !== 'hidden') console.log(`# this Chromium did not hide the tab (${hidden})`);
+      if (before !== null) {
+        await until('frames after the tab came back', async () => (await frames(page)) > before + 5);
+      } else {
+        console.log('# stats() has no frame count: resumption checked through markers only');
+      }
+      const again = compareMarkers(await markers(page), truth);
+      if (again.problems.length) throw new Error(`after the tab came back: ${again.problems.join('; ')}`);
+
+      // The camera ends (unplugged, permission revoked): stop() the track and
+      // fire 'ended' as a device that goes away does (stop() alone fires none).
+      const last = (await canvasShot(page)).img;
+      const stopped = await page.evaluate(() => {
+        let n = 0;
+        for (const s of window.__teStreams)
+          for (const t of s.getVideoTracks()) { t.stop(); t.dispatchEvent(new Event('ended')); ++n; }
+        return n;
+      });
+      if (!stopped) throw new Error('the page opened no camera stream (getUserMedia was not called)');
+      const msg = await until('a message that the camera stopped', async () => {
+        const t = await errorText(page);
+        return /camera/i.test(t) ? t : null;
+      }, 20000);
+      console.log(`# camera stopped: "${msg}"`);
+      await sleep(1000);
+      const after = (await canvasShot(page)).img; // the page still answers
+      const d = diff(last, after);
+      const changed = d.filter((v) => v > 40).length / d.length;
+      if (greyStd(after) < 10) throw new Error('the canvas went blank after the camera stopped');
+      if (changed > 0.05) throw new Error(`the last frame did not stay: ${(100 * changed).toFixed(1)}% of pixels changed`);
+      await page.evaluate(() => window.thirdeye.stats());
+      noConsoleErrors(log, [/camera/i]); // the message may also go to console.error
+    } finally { await close(); }
+  },
+
+  // (b) permission denied: the page says so and runs the synthetic table.
+  async denied() {
+    const { browser, close } = await launch({ camera: F('cam.y4m'), grant: false });
+    try {
+      const { page } = await open(browser, `demo.html?demo=shadow${q(['input.mode=camera'])}`, { denyCamera: true });
+      await until('window.thirdeye', () => page.evaluate(() => !!window.thirdeye));
+      const msg = await until('the permission message', async () => {
+        const t = await errorText(page);
+        return /denied|permission|not allowed|blocked/i.test(t) ? t : null;
+      });
+      console.log(`# denied: "${msg}"`);
+      await shot(page, 'web-permission-denied.png');
+      // The synthetic fallback: a button the page offers (or it starts alone).
+      await page.evaluate(() => {
+        const b = document.getElementById('synthetic') ??
+          [...document.querySelectorAll('button, a, input[type=button]')]
+            .find((e) => /synthetic/i.test(e.innerText ?? e.value ?? ''));
+        b?.click();
+      });
+      const r = await waitReady(page);
+      if (r !== 'ready') throw new Error(`thirdeye.ready after the fallback: ${r}`);
+      const found = await until('markers on the synthetic table', async () => {
+        const m = await markers(page);
+        return m.length ? m : null;
+      });
+      console.log(`# fallback found ids ${found.map((m) => m.id)}`);
+      const { img } = await canvasShot(page);
+      if (greyStd(img) < 10) throw new Error('the synthetic fallback draws a blank canvas');
+    } finally { await close(); }
+  },
+
+  // (c) bad ?set= values: the same text as `thirdeye run --set`, on the page.
+  async badset() {
+    const { browser, close } = await launch();
+    try {
+      for (const kv of ['shadow.opacity=7', 'shadow.nosuchkey=1', 'shadow.filter=blurry']) {
+        const want = desktopError(kv);
+        const { page } = await open(browser, `demo.html?demo=shadow${q([kv])}`);
+        const got = await until(`the error for ${kv}`, () => errorText(page));
+        if (!got.includes(want)) throw new Error(`?set=${kv}: the page shows "${got}", the desktop "${want}"`);
+        console.log(`# ${kv}: "${want}"`);
+        if (kv.startsWith('shadow.opacity')) await shot(page, 'web-bad-set.png');
+        await page.close();
+      }
+    } finally { await close(); }
+  },
+
+  // (d) a calibration URL that 404s: named in the error, the generic camera
+  // (tracker.fov) used, the demo runs on.
+  async calibration() {
+    const { browser, close } = await launch({ camera: F('cam.y4m') });
+    try {
+      const url = 'no-such-calibration.yml';
+      const { page } = await open(browser, `demo.html?demo=shadow${q(['input.mode=camera', `tracker.calibrationfile=${url}`])}`);
+      const msg = await until('the calibration error', async () => {
+        const t = await errorText(page);
+        return t.includes(url) ? t : null;
+      });
+      console.log(`# calibration 404: "${msg}"`);
+      const found = await until('markers with the generic camera', async () => {
+        const m = await markers(page);
+        return m.length ? m : null;
+      });
+      const c = compareMarkers(found, truth);
+      if (c.problems.length) throw new Error(c.problems.join('; '));
+    } finally { await close(); }
+  },
+
+  // Screenshots of the pages that need no check beyond loading cleanly.
+  async pages() {
+    const { browser, close } = await launch();
+    try {
+      const { page, log } = await open(browser, '');
+      const links = await page.evaluate(() => [...document.querySelectorAll('a')].map((a) => a.getAttribute('href')));
+      for (const d of ['shadow', 'light', 'model', 'simple'])
+        if (!links.some((h) => h && h.includes(`demo=${d}`))) throw new Error(`index.html has no link to the ${d} demo (${links})`);
+      await shot(page, 'web-index.png');
+      noConsoleErrors(log);
+      if (existsSync(join(opt.site, 'bench.html'))) {
+        const b = await open(browser, 'bench.html');
+        await sleep(3000);
+        await shot(b.page, 'web-bench.png');
+        noConsoleErrors(b.log);
+      }
+    } finally { await close(); }
+  },
+};
+
+// Desktop render vs page render of the same frame. The object and its
+// shadow: where the desktop render differs from the camera image by more
+// than 40 levels. Tolerances (SwiftShader vs llvmpipe, the camera file's
+// 4:2:0 chroma and limited range, the noise of another frame): >= 90% of
+// that region also differs in the page by > 20 levels, and over the image
+// the page is within 40 levels of the desktop at >= 97% of pixels.
+function comparePictures(page) {
+  const desk = pngFile(F('desk.png')), raw = pngFile(F('raw.png'));
+  if (page.width !== desk.width || page.height !== desk.height)
+    throw new Error(`the canvas is ${page.width}x${page.height}, the desktop render ${desk.width}x${desk.height}`);
+  if (greyStd(page) < 10) throw new Error('the canvas is blank');
+  const drawn = diff(desk, raw), pageVsRaw = diff(page, raw), pageVsDesk = diff(page, desk);
+  let region = 0, shown = 0, close = 0;
+  for (let i = 0; i < drawn.length; ++i) {
+    if (drawn[i] > 40) { ++region; if (pageVsRaw[i] > 20) ++shown; }
+    if (pageVsDesk[i] <= 40) ++close;
+  }
+  const share = region / drawn.length;
+  if (share < 0.005) throw new Error(`the desktop render shows almost no object (${(100 * share).toFixed(2)}%)`);
+  console.log(`# object+shadow: ${(100 * share).toFixed(1)}% of the image; page shows ${(100 * shown / region).toFixed(1)}% of it; ` +
+    `${(100 * close / drawn.length).toFixed(1)}% of pixels within 40 levels of the desktop`);
+  if (shown / region < 0.9) throw new Error(`the page draws ${(100 * shown / region).toFixed(1)}% of the object and shadow (< 90%)`);
+  if (close / drawn.length < 0.97) throw new Error(`only ${(100 * close / drawn.length).toFixed(1)}% of pixels match the desktop (< 97%)`);
+}
+
+// ---- main ---------------------------------------------------------------
+const wanted = opt.cases.length ? opt.cases : Object.keys(CASES);
+for (const c of wanted) if (!CASES[c]) { console.error(`e2e.mjs: no case '${c}' (${Object.keys(CASES)})`); process.exit(2); }
+let failed = 0;
+try {
+  truth = makeFixtures();
+  console.log(`# fixtures in ${work}: ${truth.width}x${truth.height}, markers ${truth.markers.map((m) => m.id)}`);
+  server = await serve(opt.site);
+  for (const c of wanted) {
+    const t0 = Date.now();
+    try {
+      await CASES[c]();
+      console.log(`ok - ${c} (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
+    } catch (e) {
+      ++failed;
+      console.log(`not ok - ${c}: ${e.message}`);
+    }
+  }
+} catch (e) {
+  ++failed;
+  console.log(`not ok - fixtures: ${e.message}${e.stderr ? `\n${e.stderr}` : ''}`);
+} finally {
+  await server?.close();
+  if (opt.keep || failed) console.log(`# kept ${work}`);
+  else rmSync(work, { recursive: true, force: true });
+}
+process.exit(failed ? 1 : 0);
