@@ -66,7 +66,7 @@ function desktopError(kv) {
     thirdeye(['run', 'configs/shadow.plf', '--headless', '--frames', '1', '--set', kv]);
   } catch (e) {
     const lines = String(e.stderr).trim().split('\n').filter(Boolean);
-    return lines[lines.length - 1].replace(/^(thirdeye: )?(error: )?/, '');
+    return lines[lines.length - 1].replace(/^thirdeye( \w+)?: error: /, '');
   }
   throw new Error(`thirdeye run --set ${kv} did not fail`);
 }
@@ -146,8 +146,11 @@ async function until(what, fn, timeout = TIMEOUT) {
   }
   throw new Error(`timed out after ${timeout / 1000} s waiting for ${what}${last instanceof Error ? ` (${last.message})` : ''}`);
 }
+// The error box (#error, also thirdeye.error) and the notice box (#notice:
+// the camera's problems, with the synthetic-input button).
 const errorText = (page) => page.evaluate(() =>
-  (document.getElementById('error')?.innerText ?? '').trim() || (window.thirdeye?.error ?? ''));
+  (document.getElementById('error')?.textContent ?? '').trim() || (window.thirdeye?.error ?? ''));
+const noticeText = (page) => page.evaluate(() => (document.getElementById('notice')?.textContent ?? '').trim());
 const ready = (page) => page.evaluate(() => Promise.race([
   window.thirdeye.ready.then(() => 'ready', (e) => `rejected: ${e?.message ?? e}`),
   new Promise((r) => setTimeout(() => r('pending'), 1000))]));
@@ -256,7 +259,7 @@ const CASES = {
       });
       if (!stopped) throw new Error('the page opened no camera stream (getUserMedia was not called)');
       const msg = await until('a message that the camera stopped', async () => {
-        const t = await errorText(page);
+        const t = `${await noticeText(page)} ${await errorText(page)}`.trim();
         return /camera/i.test(t) ? t : null;
       }, 20000);
       console.log(`# camera stopped: "${msg}"`);
@@ -283,13 +286,10 @@ const CASES = {
       });
       console.log(`# denied: "${msg}"`);
       await shot(page, 'web-permission-denied.png');
-      // The synthetic fallback: a button the page offers (or it starts alone).
-      await page.evaluate(() => {
-        const b = document.getElementById('synthetic') ??
-          [...document.querySelectorAll('button, a, input[type=button]')]
-            .find((e) => /synthetic/i.test(e.innerText ?? e.value ?? ''));
-        b?.click();
-      });
+      if (!/denied/i.test(await noticeText(page))) throw new Error(`the notice does not say denied: "${await noticeText(page)}"`);
+      // The synthetic fallback the page offers (a button that reloads it on
+      // input.mode = synthetic).
+      await Promise.all([page.waitForNavigation({ waitUntil: 'load' }), page.click('#use-synthetic')]);
       const r = await waitReady(page);
       if (r !== 'ready') throw new Error(`thirdeye.ready after the fallback: ${r}`);
       const found = await until('markers on the synthetic table', async () => {
@@ -318,13 +318,13 @@ const CASES = {
     } finally { await close(); }
   },
 
-  // (d) a calibration URL that 404s: named in the error, the generic camera
-  // (tracker.fov) used, the demo runs on.
+  // (d) a calibration URL that 404s (?calibration=): named in the error,
+  // the generic camera (tracker.fov) used, the demo runs on.
   async calibration() {
     const { browser, close } = await launch({ camera: F('cam.y4m') });
     try {
       const url = 'no-such-calibration.yml';
-      const { page } = await open(browser, `demo.html?demo=shadow${q(['input.mode=camera', `tracker.calibrationfile=${url}`])}`);
+      const { page } = await open(browser, `demo.html?demo=shadow${q(['input.mode=camera'], `&calibration=${url}`)}`);
       const msg = await until('the calibration error', async () => {
         const t = await errorText(page);
         return t.includes(url) ? t : null;
