@@ -126,6 +126,7 @@ void Background::upload(const cv::Mat& pixels, PixelFormat format) {
     m_format = format;
     m_pixels = pixels;
     m_timing = {};
+    m_external = 0;
 
     BackgroundPath path = m_options.path;
     if (path == BackgroundPath::Auto)
@@ -194,13 +195,30 @@ void Background::upload(const cv::Mat& pixels, PixelFormat format) {
                       format == PixelFormat::BGRA ? Swizzle::SwapRB : Swizzle::Identity);
         break;
     case PixelFormat::GRAY:
+#if defined(__EMSCRIPTEN__) // no Gray swizzle in WebGL2
+        cv::cvtColor(pixels, m_rgba, cv::COLOR_GRAY2RGBA);
+        conversion = (nowSeconds() - t0) * 1e3;
+        uploadTexture(0, m_rgba, TextureFormat::RGBA8, Swizzle::Identity);
+#else
         uploadTexture(0, pixels, TextureFormat::R8, Swizzle::Gray);
+#endif
         break;
     case PixelFormat::NV12:
     case PixelFormat::NV21: {
         const cv::Mat y = pixels.rowRange(0, h);
         const cv::Mat uv(h / 2, w / 2, CV_8UC2, const_cast<uchar*>(pixels.ptr(h)), pixels.step[0]);
         uploadTexture(0, y, TextureFormat::R8, Swizzle::Identity);
+#if defined(__EMSCRIPTEN__)
+        // No swizzle in WebGL2: NV21's VU pairs are swapped to UV on the CPU.
+        if (format == PixelFormat::NV21) {
+            cv::Mat vu(uv.size(), CV_8UC2);
+            const int fromTo[] = {0, 1, 1, 0};
+            cv::mixChannels(&uv, 1, &vu, 1, fromTo, 2);
+            uploadTexture(1, vu, TextureFormat::RG8, Swizzle::Identity);
+        } else {
+            uploadTexture(1, uv, TextureFormat::RG8, Swizzle::Identity);
+        }
+#else
         // NV21 stores V before U: the swizzle makes .r read U for both.
         uploadTexture(1, uv, TextureFormat::RG8, Swizzle::Identity);
         if (format == PixelFormat::NV21) {
@@ -209,6 +227,7 @@ void Background::upload(const cv::Mat& pixels, PixelFormat format) {
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_R, GL_GREEN);
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_G, GL_RED);
         }
+#endif
         break;
     }
     case PixelFormat::I420: {
@@ -232,7 +251,19 @@ void Background::upload(const cv::Mat& pixels, PixelFormat format) {
     m_shaderReady = true;
 }
 
+void Background::showTexture(unsigned texture, cv::Size size) {
+    m_size = size;
+    m_format = PixelFormat::RGBA;
+    m_pixels = cv::Mat();
+    m_timing = {};
+    m_external = texture;
+    m_blitReady = true; // the blit path's layout; the shader path reads it flipped
+    m_shaderReady = false;
+}
+
 bool Background::canBlit(int targetSamples) const {
+    if (m_external && (undistorting() || m_options.path == BackgroundPath::Shader))
+        return false; // upload() makes this choice for uploaded frames
     return m_blitReady && targetSamples == 0;
 }
 
@@ -288,7 +319,10 @@ void Background::drawShader(const Viewport& rect) {
     s.set("uPlane1", 1);
     s.set("uPlane2", 2);
     s.set("uMap", 3);
-    if (m_blitReady) {
+    if (m_external) {
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, m_external);
+    } else if (m_blitReady) {
         m_blitTexture.bind(0);
     } else {
         for (int i = 0; i < 3; ++i)
@@ -320,7 +354,7 @@ void Background::draw(cv::Size targetSize, int targetSamples) {
         glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFbo);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, m_readFbo);
         glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                               m_blitTexture.id(), 0);
+                               m_external ? m_external : m_blitTexture.id(), 0);
         // The buffer's rows are already bottom-up, so a 1:1 blit is a copy.
         const bool scaled = rect.width != m_size.width || rect.height != m_size.height;
         glBlitFramebuffer(0, 0, m_size.width, m_size.height, rect.x, rect.y, rect.x + rect.width,
