@@ -106,18 +106,27 @@ function greyStd(img) {
   return Math.sqrt(Math.max(0, s2 / n - (s / n) ** 2));
 }
 
-// The canvas as drawn, at its own resolution (the clip is scaled so one
-// screenshot pixel is one canvas pixel whatever the CSS size).
+// The canvas as drawn, one screenshot pixel per canvas pixel: the canvas is
+// laid out at its own size in the top-left corner (a style added for the
+// capture only), so the clip needs no scaling.
 async function canvasShot(page) {
-  const box = await page.evaluate(() => {
+  const size = await page.evaluate(() => {
     const c = document.getElementById('canvas');
-    const r = c.getBoundingClientRect();
-    return { x: r.left + scrollX, y: r.top + scrollY, width: r.width, height: r.height, w: c.width, h: c.height };
+    if (!document.getElementById('te-capture')) {
+      const st = document.createElement('style');
+      st.id = 'te-capture';
+      document.head.appendChild(st);
+    }
+    document.getElementById('te-capture').textContent = `#canvas { position: fixed !important;
+      left: 0 !important; top: 0 !important; margin: 0 !important; border: 0 !important;
+      width: ${c.width}px !important; height: ${c.height}px !important; aspect-ratio: auto !important;
+      max-width: none !important; max-height: none !important; z-index: 2147483647 !important; }`;
+    return [c.width, c.height];
   });
-  const buf = await page.screenshot({ type: 'png', captureBeyondViewport: true,
-    clip: { x: box.x, y: box.y, width: box.width, height: box.height, scale: box.w / box.width } });
-  const img = readPng(buf);
-  return { img, buf, canvas: [box.w, box.h] };
+  await sleep(500); // a few frames at the new layout
+  const buf = await page.screenshot({ type: 'png', clip: { x: 0, y: 0, width: size[0], height: size[1] } });
+  await page.evaluate(() => { document.getElementById('te-capture').textContent = ''; });
+  return { img: readPng(buf), buf, canvas: size };
 }
 
 // ---- page helpers -------------------------------------------------------
@@ -344,9 +353,12 @@ const CASES = {
     const { browser, close } = await launch();
     try {
       const { page, log } = await open(browser, '');
-      const links = await page.evaluate(() => [...document.querySelectorAll('a')].map((a) => a.getAttribute('href')));
-      for (const d of ['shadow', 'light', 'model', 'simple'])
-        if (!links.some((h) => h && h.includes(`demo=${d}`))) throw new Error(`index.html has no link to the ${d} demo (${links})`);
+      const hrefs = () => page.evaluate(() => [...document.querySelectorAll('a')].map((a) => a.getAttribute('href') ?? ''));
+      const links = await until('the demo links', async () => {
+        const h = await hrefs();
+        return ['shadow', 'light', 'model', 'simple'].every((d) => h.some((x) => x.includes(`demo=${d}`))) ? h : null;
+      }, 20000);
+      console.log(`# index links: ${links.filter((h) => h.includes('demo=')).length}`);
       await shot(page, 'web-index.png');
       noConsoleErrors(log);
       if (existsSync(join(opt.site, 'bench.html'))) {
@@ -364,18 +376,26 @@ const CASES = {
 // than 40 levels. Tolerances (SwiftShader vs llvmpipe, the camera file's
 // 4:2:0 chroma and limited range, the noise of another frame): >= 90% of
 // that region also differs in the page by > 20 levels, and over the image
-// the page is within 40 levels of the desktop at >= 97% of pixels.
+// the page is within 40 levels of the desktop at >= 97% of pixels; where
+// the desktop draws nothing, the page's camera image is within 6 levels of
+// the frame on average.
 function comparePictures(page) {
   const desk = pngFile(F('desk.png')), raw = pngFile(F('raw.png'));
   if (page.width !== desk.width || page.height !== desk.height)
     throw new Error(`the canvas is ${page.width}x${page.height}, the desktop render ${desk.width}x${desk.height}`);
   if (greyStd(page) < 10) throw new Error('the canvas is blank');
   const drawn = diff(desk, raw), pageVsRaw = diff(page, raw), pageVsDesk = diff(page, desk);
-  let region = 0, shown = 0, close = 0;
+  let region = 0, shown = 0, close = 0, rest = 0, restDiff = 0;
   for (let i = 0; i < drawn.length; ++i) {
     if (drawn[i] > 40) { ++region; if (pageVsRaw[i] > 20) ++shown; }
+    if (drawn[i] <= 4) { ++rest; restDiff += pageVsRaw[i]; } // the camera image, untouched
     if (pageVsDesk[i] <= 40) ++close;
   }
+  // Where nothing is drawn the page shows the camera image: the .y4m's
+  // colours arrive (limited range, BT.709) within the noise of another frame.
+  const restMean = restDiff / Math.max(1, rest);
+  console.log(`# camera image where nothing is drawn: mean difference ${restMean.toFixed(2)} levels`);
+  if (restMean > 6) throw new Error(`the camera image differs from the frame written by ${restMean.toFixed(1)} levels on average (> 6)`);
   const share = region / drawn.length;
   if (share < 0.005) throw new Error(`the desktop render shows almost no object (${(100 * share).toFixed(2)}%)`);
   console.log(`# object+shadow: ${(100 * share).toFixed(1)}% of the image; page shows ${(100 * shown / region).toFixed(1)}% of it; ` +
