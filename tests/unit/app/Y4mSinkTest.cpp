@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <iterator>
 #include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
 #include <string>
 #include <thirdeye/app/AppArguments.hpp>
 #include <thirdeye/app/Sink.hpp>
@@ -204,4 +205,38 @@ TEST(Y4mSink, ChosenForOutputVideoAndDashDashOutputByExtension) {
     te::AppArguments a;
     a.output = "out/cam.y4m";
     EXPECT_EQ(a.allOverrides().back(), "output.video=\"out/cam.y4m\"");
+}
+
+TEST(Y4mSink, FfmpegReadsItBackAsTheFramesWritten) {
+    // An independent reader (OpenCV's FFmpeg backend, yuv4mpegpipe): the
+    // header parses, the frame count and size are right, and grey comes back
+    // to within 2 levels (its converter reads limited range, as Chromium).
+    Dir d;
+    const fs::path file = d.path / "grey.y4m";
+    cv::Mat ramp(48, 256, CV_8UC3);
+    for (int r = 0; r < ramp.rows; ++r)
+        for (int c = 0; c < 256; ++c)
+            ramp.at<cv::Vec3b>(r, c) = cv::Vec3b::all(static_cast<unsigned char>(c));
+    {
+        te::Y4mSink sink(file, 30);
+        for (int i = 0; i < 3; ++i)
+            sink.write(ramp);
+        sink.close();
+    }
+    cv::VideoCapture in;
+    if (!in.open(file.string(), cv::CAP_FFMPEG))
+        GTEST_SKIP() << "this OpenCV has no FFmpeg backend";
+    int n = 0;
+    cv::Mat got;
+    while (in.read(got)) {
+        ASSERT_EQ(got.size(), ramp.size());
+        ASSERT_EQ(got.type(), CV_8UC3);
+        cv::Mat d8;
+        cv::absdiff(got, ramp, d8);
+        double worst = 0;
+        cv::minMaxLoc(d8.reshape(1), nullptr, &worst);
+        EXPECT_LE(worst, 2) << "frame " << n;
+        ++n;
+    }
+    EXPECT_EQ(n, 3);
 }
