@@ -18,7 +18,7 @@ te_set_warnings(te_web_truth)
 
 add_test(NAME web.install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install)
 set_tests_properties(web.install PROPERTIES FIXTURES_SETUP te_web_node_modules TIMEOUT 300 LABELS web)
-foreach(_case camera denied badset calibration pages)
+foreach(_case camera denied badset calibration plain pages)
   add_test(NAME web.e2e.${_case}
     COMMAND ${TE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e.mjs --case ${_case}
             --site ${THIRDEYE_WEB_SITE} --thirdeye $<TARGET_FILE:thirdeye>

@@ -208,6 +208,9 @@ const q = (sets, extra = '') => sets.map((s) => `&set=${encodeURIComponent(s)}`)
 
 // ---- cases --------------------------------------------------------------
 let truth, server;
+// Served beside the site by the test server: a camera file that is not one.
+const BAD_CALIBRATION = '__test/malformed-calibration.yml';
+const TEST_FILES = { [`/${BAD_CALIBRATION}`]: '%YAML:1.0\ncamera_matrix: [1, 2\n' };
 const CASES = {
   // (a) the shadow demo on the fake camera: ground-truth markers, the object
   // and its shadow drawn as the desktop draws them, no console error; then
@@ -219,6 +222,8 @@ const CASES = {
       const { page, log } = await open(browser, `demo.html?demo=shadow${q(['input.mode=camera', ...SAME_DRAWING])}`);
       const r = await waitReady(page);
       if (r !== 'ready') throw new Error(`thirdeye.ready: ${r}; #error: ${await errorText(page)}`);
+      const variant = await page.evaluate(() => window.thirdeye.variant);
+      if (variant !== 'simd-mt') throw new Error(`served with COOP/COEP the page runs the ${variant} build, not simd-mt`);
       // Markers of a few consecutive frames, all within 1 px of the truth.
       let cmp;
       await until('the ground-truth markers', async () => {
@@ -327,25 +332,51 @@ const CASES = {
     } finally { await close(); }
   },
 
-  // (d) a calibration URL that 404s (?calibration=): named in the error,
-  // the generic camera (tracker.fov) used, the demo runs on.
+  // (d) a calibration URL that 404s, and one that is malformed
+  // (?calibration=): named in the error, the generic camera (tracker.fov)
+  // used, the demo runs on.
   async calibration() {
     const { browser, close } = await launch({ camera: F('cam.y4m') });
     try {
-      const url = 'no-such-calibration.yml';
-      const { page } = await open(browser, `demo.html?demo=shadow${q(['input.mode=camera'], `&calibration=${url}`)}`);
-      const msg = await until('the calibration error', async () => {
-        const t = await errorText(page);
-        return t.includes(url) ? t : null;
-      });
-      console.log(`# calibration 404: "${msg}"`);
-      const found = await until('markers with the generic camera', async () => {
-        const m = await markers(page);
-        return m.length ? m : null;
-      });
-      const c = compareMarkers(found, truth);
-      if (c.problems.length) throw new Error(c.problems.join('; '));
+      for (const [what, url] of [['404', 'no-such-calibration.yml'], ['malformed', BAD_CALIBRATION]]) {
+        const { page } = await open(browser, `demo.html?demo=shadow${q(['input.mode=camera'], `&calibration=${url}`)}`);
+        const name = url.split('/').pop();
+        const msg = await until(`the ${what} calibration's error`, async () => {
+          const t = await errorText(page);
+          return t.includes(name) ? t : null;
+        });
+        console.log(`# calibration ${what}: "${msg}"`);
+        const found = await until('markers with the generic camera', async () => {
+          const m = await markers(page);
+          return m.length ? m : null;
+        });
+        const c = compareMarkers(found, truth);
+        if (c.problems.length) throw new Error(`${what}: ${c.problems.join('; ')}`);
+        await page.close();
+      }
     } finally { await close(); }
+  },
+
+  // Served without COOP/COEP (any static host): the page is not
+  // cross-origin isolated, loads the plain build, and tracks as well.
+  async plain() {
+    const bare = await serve(opt.site, { isolate: false });
+    const { browser, close } = await launch({ camera: F('cam.y4m') });
+    try {
+      const { page, log } = await openPage(browser, `${bare.url}demo.html?demo=shadow${q(['input.mode=camera', ...SAME_DRAWING])}`,
+        { beforeLoad: HOOK });
+      const r = await waitReady(page);
+      if (r !== 'ready') throw new Error(`thirdeye.ready: ${r}; #error: ${await errorText(page)}`);
+      const variant = await page.evaluate(() => [window.thirdeye.variant, window.crossOriginIsolated]);
+      if (variant[0] !== 'plain' || variant[1]) throw new Error(`variant ${variant[0]}, crossOriginIsolated ${variant[1]}`);
+      let cmp;
+      await until('the ground-truth markers', async () => {
+        cmp = compareMarkers(await markers(page), truth);
+        return cmp.problems.length === 0;
+      }).catch((e) => { throw new Error(`${e.message}: ${cmp?.problems.join('; ')}`); });
+      console.log(`# plain build: worst corner ${cmp.worst.toFixed(3)} px`);
+      noConsoleErrors(log);
+    } finally { await close(); await bare.close(); }
   },
 
   // Screenshots of the pages that need no check beyond loading cleanly.
@@ -411,7 +442,7 @@ let failed = 0;
 try {
   truth = makeFixtures();
   console.log(`# fixtures in ${work}: ${truth.width}x${truth.height}, markers ${truth.markers.map((m) => m.id)}`);
-  server = await serve(opt.site);
+  server = await serve(opt.site, { files: TEST_FILES });
   for (const c of wanted) {
     const t0 = Date.now();
     try {

@@ -1,6 +1,7 @@
 // A static file server for the e2e tests: serves a folder on 127.0.0.1 with
 // the headers WASM threads need (COOP/COEP make the page crossOriginIsolated),
-// or without them (`isolate: false`) to test the plain fallback. Also runs
+// or without them (`isolate: false`) to test the plain fallback; `files`
+// adds files that are not in the folder ({'/x/bad.yml': 'text'}). Also runs
 // alone: `node serve.mjs out/web [port]`.
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
@@ -23,7 +24,7 @@ const TYPES = {
   '.txt': 'text/plain; charset=utf-8',
 };
 
-export function serve(root, { port = 0, isolate = true, log = null } = {}) {
+export function serve(root, { port = 0, isolate = true, log = null, files = {} } = {}) {
   const base = resolve(root);
   const server = createServer(async (req, res) => {
     const url = new URL(req.url, 'http://127.0.0.1');
@@ -36,6 +37,11 @@ export function serve(root, { port = 0, isolate = true, log = null } = {}) {
     if (isolate) {
       headers['Cross-Origin-Opener-Policy'] = 'same-origin';
       headers['Cross-Origin-Embedder-Policy'] = 'require-corp';
+    }
+    if (Object.hasOwn(files, url.pathname)) {
+      headers['Content-Type'] = TYPES[extname(url.pathname).toLowerCase()] ?? 'application/octet-stream';
+      res.writeHead(200, headers).end(files[url.pathname]);
+      return;
     }
     try {
       if ((await stat(path)).isDirectory()) path = join(path, 'index.html');
