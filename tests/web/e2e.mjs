@@ -129,6 +129,28 @@ async function canvasShot(page) {
   return { img: readPng(buf), buf, canvas: size };
 }
 
+// The page sizes the canvas's drawing buffer to its CSS size (x DPR 1):
+// grow or shrink the viewport until the canvas is laid out at w x h and the
+// program has followed (a window resize), so it draws what the desktop drew.
+async function fitCanvas(page, w, h) {
+  for (let i = 0; i < 4; ++i) {
+    const r = await page.evaluate(() => {
+      const b = document.getElementById('canvas').getBoundingClientRect();
+      return { w: b.width, h: b.height, vw: innerWidth, vh: innerHeight };
+    });
+    if (Math.round(r.w) === w && Math.round(r.h) === h) break;
+    await page.setViewport({ width: Math.round(r.vw + w - r.w), height: Math.max(r.vh, Math.ceil(h / 0.85) + 200) });
+    await sleep(300);
+  }
+  await until(`a ${w}x${h} drawing buffer`, () => page.evaluate(([w, h]) => {
+    const c = document.getElementById('canvas');
+    return c.width === w && c.height === h;
+  }, [w, h]), 20000).catch(async (e) => {
+    const got = await page.evaluate(() => { const c = document.getElementById('canvas'); return `${c.width}x${c.height}`; });
+    throw new Error(`${e.message}: the canvas is ${got}`);
+  });
+}
+
 // ---- page helpers -------------------------------------------------------
 // Records every camera stream the page opens, so a case can stop it.
 const HOOK = () => {
@@ -238,7 +260,8 @@ const CASES = {
       }
       console.log(`# markers: ${truth.markers.length}, worst corner ${cmp.worst.toFixed(3)} px`);
       // The picture against the desktop render of the same frame.
-      await sleep(500);
+      await fitCanvas(page, truth.width, truth.height);
+      await sleep(1000);
       const { img, buf } = await canvasShot(page);
       writeFileSync(F('page.png'), buf);
       comparePictures(img);
