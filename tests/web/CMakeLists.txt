@@ -18,13 +18,21 @@ te_set_warnings(te_web_truth)
 
 add_test(NAME web.install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install)
 set_tests_properties(web.install PROPERTIES FIXTURES_SETUP te_web_node_modules TIMEOUT 300 LABELS web)
+# The fake camera file, the ground truth and the desktop render, once for all cases.
+set(_fixtures ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
+add_test(NAME web.fixtures
+  COMMAND ${TE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e.mjs --make-fixtures ${_fixtures}
+          --site ${THIRDEYE_WEB_SITE} --thirdeye $<TARGET_FILE:thirdeye> --truth $<TARGET_FILE:te_web_truth>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(web.fixtures PROPERTIES FIXTURES_SETUP te_web_fixtures
+  FIXTURES_REQUIRED te_web_node_modules TIMEOUT 300 LABELS web)
 foreach(_case camera denied badset calibration plain pages)
   add_test(NAME web.e2e.${_case}
     COMMAND ${TE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e.mjs --case ${_case}
             --site ${THIRDEYE_WEB_SITE} --thirdeye $<TARGET_FILE:thirdeye>
-            --truth $<TARGET_FILE:te_web_truth>
+            --truth $<TARGET_FILE:te_web_truth> --fixtures ${_fixtures}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # One Chromium at a time: each takes both cores of a small machine.
-  set_tests_properties(web.e2e.${_case} PROPERTIES FIXTURES_REQUIRED te_web_node_modules
+  set_tests_properties(web.e2e.${_case} PROPERTIES FIXTURES_REQUIRED "te_web_node_modules;te_web_fixtures"
     RESOURCE_LOCK te_chromium TIMEOUT 300 LABELS web)
 endforeach()

@@ -36,6 +36,8 @@ for (let i = 2; i < process.argv.length; ++i) {
   else if (a === '--case') opt.cases.push(v());
   else if (a === '--screenshots') opt.screenshots = resolve(v());
   else if (a === '--keep') opt.keep = true;
+  else if (a === '--fixtures') opt.fixtures = resolve(v());
+  else if (a === '--make-fixtures') { opt.fixtures = resolve(v()); opt.makeOnly = true; }
   else { console.error(`e2e.mjs: unknown argument '${a}'`); process.exit(2); }
 }
 for (const [what, path] of [['the site (make web)', join(opt.site, 'index.html')],
@@ -52,7 +54,10 @@ const STATIC = 'input.synthetic.trajectory.mode=static';
 const SAME_DRAWING = ['scene.spin=0', 'light.estimate=false'];
 const TIMEOUT = 90000; // ms per wait: the WASM tracker on SwiftShader is slow to start
 
-const work = mkdtempSync(join(tmpdir(), 'thirdeye-web-e2e-'));
+// --make-fixtures DIR writes them there and stops; --fixtures DIR uses them
+// (CTest's web.fixtures makes them once for every case); else a temporary folder.
+if (opt.fixtures) mkdirSync(opt.fixtures, { recursive: true });
+const work = opt.fixtures ?? mkdtempSync(join(tmpdir(), 'thirdeye-web-e2e-'));
 const F = (name) => join(work, name);
 
 function thirdeye(args) {
@@ -72,6 +77,11 @@ function desktopError(kv) {
 }
 
 function makeFixtures() {
+  if (opt.fixtures && !opt.makeOnly) {
+    for (const f of ['cam.y4m', 'raw.png', 'desk.png', 'truth.json'])
+      if (!existsSync(F(f))) throw new Error(`${F(f)} is missing (run e2e.mjs --make-fixtures ${work})`);
+    return JSON.parse(readFileSync(F('truth.json'), 'utf8'));
+  }
   // 30 frames (1 s) of the table, nothing drawn on it: the simple demo draws
   // only on markers found, and the tracker is told to report an id the
   // scene does not have.
@@ -81,6 +91,7 @@ function makeFixtures() {
     ['configs/shadow.plf', STATIC, '--frame', '0', '--png', F('raw.png')], { cwd: ROOT, encoding: 'utf8' }));
   thirdeye(['run', 'configs/shadow.plf', '--headless', '--frames', '1', '--set', STATIC,
     ...SAME_DRAWING.flatMap((s) => ['--set', s]), '--output', F('desk.png')]);
+  writeFileSync(F('truth.json'), JSON.stringify(truth));
   return truth;
 }
 
@@ -465,6 +476,7 @@ let failed = 0;
 try {
   truth = makeFixtures();
   console.log(`# fixtures in ${work}: ${truth.width}x${truth.height}, markers ${truth.markers.map((m) => m.id)}`);
+  if (opt.makeOnly) process.exit(0);
   server = await serve(opt.site, { files: TEST_FILES });
   for (const c of wanted) {
     const t0 = Date.now();
@@ -481,7 +493,7 @@ try {
   console.log(`not ok - fixtures: ${e.message}${e.stderr ? `\n${e.stderr}` : ''}`);
 } finally {
   await server?.close();
-  if (opt.keep || failed) console.log(`# kept ${work}`);
+  if (opt.fixtures) { /* the caller's folder */ } else if (opt.keep || failed) console.log(`# kept ${work}`);
   else rmSync(work, { recursive: true, force: true });
 }
 process.exit(failed ? 1 : 0);
