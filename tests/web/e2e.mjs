@@ -14,7 +14,7 @@
 // canvas). Prints "ok - <case>" / "not ok - <case>: <why>"; exits 1 when a
 // case failed. --screenshots writes the pages' pictures for the docs.
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { closeSync, existsSync, mkdirSync, mkdtempSync, openSync, readFileSync, readSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -92,7 +92,29 @@ function makeFixtures() {
   thirdeye(['run', 'configs/shadow.plf', '--headless', '--frames', '1', '--set', STATIC,
     ...SAME_DRAWING.flatMap((s) => ['--set', s]), '--output', F('desk.png')]);
   writeFileSync(F('truth.json'), JSON.stringify(truth));
+  checkCameraFile(truth);
   return truth;
+}
+
+// The camera file's first frame is the frame the truth describes: its Y
+// plane is raw.png's BT.709 limited-range luma, to within rounding.
+function checkCameraFile(truth) {
+  const fd = openSync(F('cam.y4m'), 'r');
+  const head = Buffer.alloc(256);
+  readSync(fd, head, 0, head.length, 0);
+  const line = head.toString('latin1').split('\n')[0];
+  const want = `YUV4MPEG2 W${truth.width} H${truth.height} `;
+  if (!line.startsWith(want) || !line.includes(' C420jpeg')) throw new Error(`cam.y4m starts "${line}"`);
+  const y = Buffer.alloc(truth.width * truth.height);
+  readSync(fd, y, 0, y.length, line.length + 1 + 'FRAME\n'.length);
+  closeSync(fd);
+  const raw = pngFile(F('raw.png'));
+  let worst = 0;
+  for (let i = 0; i < y.length; ++i) {
+    const [r, g, b] = [raw.data[4 * i], raw.data[4 * i + 1], raw.data[4 * i + 2]];
+    worst = Math.max(worst, Math.abs(y[i] - (16 + (219 / 255) * (0.2126 * r + 0.7152 * g + 0.0722 * b))));
+  }
+  if (worst > 1) throw new Error(`cam.y4m's first frame is not raw.png (a Y differs by ${worst.toFixed(1)})`);
 }
 
 // ---- images --------------------------------------------------------------
