@@ -51,7 +51,8 @@ for (const [what, path] of [['the site (make web)', join(opt.site, 'index.html')
 // the same geometry and one ground truth holds for whatever frame the page
 // is at; no spin and no light estimate, so desktop and page draw the same.
 const STATIC = 'input.synthetic.trajectory.mode=static';
-const SAME_DRAWING = ['scene.spin=0', 'light.estimate=false'];
+// (The desktop shows no panel headless; the page would, over the picture.)
+const SAME_DRAWING = ['scene.spin=0', 'light.estimate=false', 'ui.panel=false'];
 const TIMEOUT = 90000; // ms per wait: the WASM tracker on SwiftShader is slow to start
 
 // --make-fixtures DIR writes them there and stops; --fixtures DIR uses them
@@ -279,14 +280,16 @@ const CASES = {
       if (r !== 'ready') throw new Error(`thirdeye.ready: ${r}; #error: ${await errorText(page)}`);
       const variant = await page.evaluate(() => window.thirdeye.variant);
       if (variant !== 'simd-mt') throw new Error(`served with COOP/COEP the page runs the ${variant} build, not simd-mt`);
-      // Markers of a few consecutive frames, all within 1 px of the truth.
+      // Markers of a few consecutive frames, all within 1 px of the truth
+      // (from the 10th frame on: the first frames of a camera may be blank).
       let cmp;
+      await until('10 frames', async () => (await frames(page)) >= 10);
       await until('the ground-truth markers', async () => {
         cmp = compareMarkers(await markers(page), truth);
         return cmp.problems.length === 0;
       }).catch((e) => { throw new Error(`${e.message}: ${cmp?.problems.join('; ')}`); });
       for (let i = 0; i < 5; ++i) {
-        await sleep(200);
+        await sleep(300);
         const c = compareMarkers(await markers(page), truth);
         if (c.problems.length) throw new Error(`later frame: ${c.problems.join('; ')}`);
         cmp.worst = Math.max(cmp.worst, c.worst);
@@ -298,8 +301,8 @@ const CASES = {
       const { img, buf } = await canvasShot(page);
       writeFileSync(F('page.png'), buf);
       comparePictures(img);
-      await shot(page, 'web-shadow-camera.png');
       noConsoleErrors(log);
+      await settingsPanel(browser, img);
 
       // Tab hidden and visible again: frames go on.
       const before = await frames(page);
@@ -334,10 +337,15 @@ const CASES = {
       }, 20000);
       console.log(`# camera stopped: "${msg}"`);
       await sleep(1000);
-      const after = (await canvasShot(page)).img; // the page still answers
+      const afterShot = await canvasShot(page); // the page still answers
+      writeFileSync(F('after-camera-stop.png'), afterShot.buf);
+      const after = afterShot.img;
       const d = diff(last, after);
       const changed = d.filter((v) => v > 40).length / d.length;
-      if (greyStd(after) < 10) throw new Error('the canvas went blank after the camera stopped');
+      if (greyStd(after) < 10) {
+        const st = await page.evaluate(() => [window.thirdeye.stats().frames, window.thirdeye.error, window.thirdeye.cameraError]);
+        throw new Error(`the canvas went blank after the camera stopped (frames ${st[0]}, error ${st[1]}, cameraError ${st[2]})`);
+      }
       if (changed > 0.05) throw new Error(`the last frame did not stay: ${(100 * changed).toFixed(1)}% of pixels changed`);
       await page.evaluate(() => window.thirdeye.stats());
       noConsoleErrors(log, [/camera/i]); // the message may also go to console.error
@@ -457,6 +465,32 @@ const CASES = {
     } finally { await close(); }
   },
 };
+
+// The settings panel (the effects' ImGui panel, ui.panel = true by default)
+// draws over the picture in the page, and Tab hides it. `plain` is the
+// canvas without it.
+async function settingsPanel(browser, plain) {
+  const sets = ['input.mode=camera', ...SAME_DRAWING.filter((s) => !s.startsWith('ui.panel'))];
+  const { page, log } = await open(browser, `demo.html?demo=shadow${q(sets)}`);
+  const r = await waitReady(page);
+  if (r !== 'ready') throw new Error(`with the panel: thirdeye.ready: ${r}`);
+  await until('10 frames', async () => (await frames(page)) >= 10);
+  await fitCanvas(page, truth.width, truth.height);
+  await sleep(1000);
+  const changed = (img) => diff(img, plain).filter((v) => v > 40).length / (img.width * img.height);
+  const shown = changed((await canvasShot(page)).img);
+  console.log(`# settings panel: ${(100 * shown).toFixed(1)}% of the canvas`);
+  if (shown < 0.05) throw new Error('the settings panel is not drawn (ui.panel = true)');
+  await shot(page, 'web-shadow-camera.png');
+  await page.focus('#canvas');
+  await page.keyboard.press('Tab');
+  await sleep(1500);
+  const hidden = changed((await canvasShot(page)).img);
+  console.log(`# after Tab: ${(100 * hidden).toFixed(1)}% of the canvas differs from the picture without the panel`);
+  if (hidden > shown / 4) throw new Error('Tab did not hide the settings panel');
+  noConsoleErrors(log);
+  await page.close();
+}
 
 // Desktop render vs page render of the same frame. The object and its
 // shadow: where the desktop render differs from the camera image by more
