@@ -251,7 +251,9 @@ function compareMarkers(found, truth, tol = 1) {
 async function shot(page, name) {
   if (!opt.screenshots) return;
   mkdirSync(opt.screenshots, { recursive: true });
-  await page.screenshot({ path: join(opt.screenshots, name), type: 'png' });
+  // .jpg for the camera pictures (a PNG of them is a megabyte), .png for the rest.
+  const jpeg = name.endsWith('.jpg');
+  await page.screenshot({ path: join(opt.screenshots, name), type: jpeg ? 'jpeg' : 'png', ...(jpeg ? { quality: 85 } : {}) });
   console.log(`# wrote ${join(opt.screenshots, name)}`);
 }
 
@@ -481,7 +483,7 @@ async function settingsPanel(browser, plain) {
   const shown = changed((await canvasShot(page)).img);
   console.log(`# settings panel: ${(100 * shown).toFixed(1)}% of the canvas`);
   if (shown < 0.05) throw new Error('the settings panel is not drawn (ui.panel = true)');
-  await shot(page, 'web-shadow-camera.png');
+  await shot(page, 'web-shadow-camera.jpg');
   await page.focus('#canvas');
   await page.keyboard.press('Tab');
   await sleep(1500);
