@@ -1,7 +1,9 @@
 // NumberText: from_chars/to_chars semantics on strtod and snprintf (see the
-// header). The desktop test compares it with std::to_chars/from_chars.
+// header), used where <charconv> lacks floating point; the desktop test
+// compares it with std::to_chars/from_chars.
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <clocale>
 #include <cmath>
 #include <cstdio>
@@ -168,6 +170,25 @@ bool stepDigits(std::string& digits, int& exponent, int step) {
     return true;
 }
 
+// `count` digits that read back as `v`, the nearest ones if they do.
+template <class T>
+bool shortDigits(T v, int count, std::string& digits, int& exponent) {
+    roundedDigits(v, count, digits, exponent);
+    if (readsBack(digits, exponent, v))
+        return true;
+    // Near a power of two the interval that reads back is lopsided: the
+    // nearest `count` digits can miss it while the next ones up hit it.
+    for (int step : {1, -1}) {
+        std::string d = digits;
+        int e = exponent;
+        if (stepDigits(d, e, step) && readsBack(d, e, v)) {
+            digits = d, exponent = e;
+            return true;
+        }
+    }
+    return false;
+}
+
 template <class T>
 std::string shortest(T v) {
     const bool negative = std::signbit(v);
@@ -180,25 +201,22 @@ std::string shortest(T v) {
         return sign + "0";
     constexpr int maxDigits = std::is_same_v<T, float> ? 9 : 17;
     const T magnitude = negative ? -v : v;
+    // The fewest digits that read back, by bisection: when some `count`
+    // digits read back, so do `count + 1` (the same with a 0 appended).
     std::string digits;
     int exponent = 0;
-    for (int count = 1; count <= maxDigits; ++count) {
-        roundedDigits(magnitude, count, digits, exponent);
-        if (readsBack(digits, exponent, magnitude))
-            break;
-        // Near a power of two the interval that reads back is lopsided: the
-        // nearest `count` digits can miss it while the next ones up hit it.
-        bool found = false;
-        for (int step : {1, -1}) {
-            std::string d = digits;
-            int e = exponent;
-            if (stepDigits(d, e, step) && readsBack(d, e, magnitude)) {
-                digits = d, exponent = e, found = true;
-                break;
-            }
+    int lo = 1, hi = maxDigits;
+    roundedDigits(magnitude, maxDigits, digits, exponent); // always reads back
+    while (lo < hi) {
+        const int mid = (lo + hi) / 2;
+        std::string d;
+        int e = 0;
+        if (shortDigits(magnitude, mid, d, e)) {
+            digits = d, exponent = e;
+            hi = mid;
+        } else {
+            lo = mid + 1;
         }
-        if (found)
-            break;
     }
     while (digits.size() > 1 && digits.back() == '0')
         digits.pop_back();
@@ -221,6 +239,53 @@ std::string shortest(T v) {
 
 } // namespace
 
+namespace detail {
+bool portableParseDouble(std::string_view text, double& out) {
+    return parseWhole(text, out);
+}
+bool portableParseFloat(std::string_view text, float& out) {
+    return parseWhole(text, out);
+}
+std::string portableShortestText(double v) {
+    return shortest(v);
+}
+std::string portableShortestText(float v) {
+    return shortest(v);
+}
+} // namespace detail
+
+#if defined(__cpp_lib_to_chars)
+// The standard library has them (the desktop): the same results, faster.
+namespace {
+template <class T>
+bool fromChars(std::string_view text, T& out) {
+    T v{};
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size())
+        return false;
+    out = v;
+    return true;
+}
+template <class T>
+std::string toChars(T v) {
+    char buf[400];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+} // namespace
+bool parseDouble(std::string_view text, double& out) {
+    return fromChars(text, out);
+}
+bool parseFloat(std::string_view text, float& out) {
+    return fromChars(text, out);
+}
+std::string shortestText(double v) {
+    return toChars(v);
+}
+std::string shortestText(float v) {
+    return toChars(v);
+}
+#else
 bool parseDouble(std::string_view text, double& out) {
     return parseWhole(text, out);
 }
@@ -233,5 +298,6 @@ std::string shortestText(double v) {
 std::string shortestText(float v) {
     return shortest(v);
 }
+#endif
 
 } // namespace te

@@ -1,8 +1,8 @@
 // NumberText: floating-point numbers to and from text, the way
 // std::from_chars / std::to_chars do it (no locale, no leading '+' or space,
-// shortest text that reads back exactly), written on strtod and snprintf so
-// that it also compiles where the standard library lacks the floating-point
-// overloads of <charconv> (libc++ 13, the browser build's emscripten).
+// shortest text that reads back exactly): std::from_chars/to_chars where the
+// standard library has them for floating point, else the same written on
+// strtod and snprintf (libc++ 13, the browser build's emscripten, lacks them).
 //
 //   double v;
 //   te::parseDouble("0.1", v);        // true, v == 0.1
@@ -27,5 +27,14 @@ bool parseFloat(std::string_view text, float& out);
 /// that read back as `v`, fixed or scientific (e+NN) whichever is shorter.
 std::string shortestText(double v);
 std::string shortestText(float v);
+
+namespace detail {
+/// The same on strtod/snprintf alone: what the functions above are where
+/// the standard library lacks them; public so the desktop can test it.
+bool portableParseDouble(std::string_view text, double& out);
+bool portableParseFloat(std::string_view text, float& out);
+std::string portableShortestText(double v);
+std::string portableShortestText(float v);
+} // namespace detail
 
 } // namespace te

@@ -1,7 +1,7 @@
 // te::parseDouble / te::shortestText against what std::from_chars and
 // std::to_chars give: a table that runs everywhere (the browser build has no
-// floating-point <charconv>), and on the desktop a comparison with the
-// standard library itself on many values.
+// floating-point <charconv> and runs the portable code), and on the desktop
+// the portable code against the standard library itself on many values.
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -88,13 +88,13 @@ std::string stdText(T v) {
 template <class T>
 void expectSameAsStd(T v) {
     const std::string text = stdText(v);
-    ASSERT_EQ(te::shortestText(v), text) << "bits of " << text;
+    ASSERT_EQ(te::detail::portableShortestText(v), text) << "bits of " << text;
     T mine = 0, theirs = 0;
     bool ok = false;
     if constexpr (std::is_same_v<T, float>)
-        ok = te::parseFloat(text, mine);
+        ok = te::detail::portableParseFloat(text, mine);
     else
-        ok = te::parseDouble(text, mine);
+        ok = te::detail::portableParseDouble(text, mine);
     const auto r = std::from_chars(text.data(), text.data() + text.size(), theirs);
     ASSERT_EQ(ok, r.ec == std::errc()) << text;
     ASSERT_EQ(std::memcmp(&mine, &theirs, sizeof mine), 0) << text;
