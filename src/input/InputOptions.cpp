@@ -208,14 +208,14 @@ std::unique_ptr<FrameSource> makeFrameSource(const InputOptions& o) {
     source->setOnError(o.onError);
     if (o.mode != InputOptions::Mode::Synthetic)
         source->setOutputFormat(o.pixelFormat);
+
     // A camera already captures on its own thread; a build without threads
     // (the browser's plain variant) reads on the caller's.
+    bool canPrefetch = o.mode != InputOptions::Mode::Camera;
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
-    constexpr bool canPrefetch = false;
-#else
-    constexpr bool canPrefetch = true;
+    canPrefetch = false;
 #endif
-    if (canPrefetch && o.prefetch && o.mode != InputOptions::Mode::Camera)
+    if (canPrefetch && o.prefetch)
         source = std::make_unique<PrefetchSource>(std::move(source));
     return source;
 }
