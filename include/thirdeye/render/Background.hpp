@@ -149,11 +149,8 @@ private:
     cv::Mat m_rgbaFlipped;
     Texture m_planes[3]; ///< RGBA or Y, UV (or U), V
     TextureStreamer m_streamers[3]{TextureStreamer(2), TextureStreamer(2), TextureStreamer(2)};
-    Texture m_blitTexture; ///< RGBA, flipped rows
-    /// Shows a frame that is already an RGBA texture (GL name `texture`,
-    /// `size`, rows bottom-up as the blit path keeps them), with no upload:
-    /// the browser camera's picture. The texture must outlive the draw().
-    void showTexture(unsigned texture, cv::Size size);
+    Texture m_blitTexture;   ///< RGBA, flipped rows
+    unsigned m_external = 0; ///< showTexture()'s texture, drawn instead of m_blitTexture
     bool m_blitReady = false;
     bool m_shaderReady = false;
     Texture m_map; ///< RG32F undistortion map
