@@ -2,6 +2,7 @@
 #include <thirdeye/config/ParameterList.hpp>
 #include <thirdeye/config/Schema.hpp>
 #include <thirdeye/core/Error.hpp>
+#include <thirdeye/core/Log.hpp>
 #if !defined(__EMSCRIPTEN__)
 #include <thirdeye/input/CameraSource.hpp>
 #endif
@@ -246,6 +247,9 @@ std::unique_ptr<FrameSource> makeFrameSource(const InputOptions& o) {
     // (the browser's plain variant) reads on the caller's.
     bool canPrefetch = o.mode != InputOptions::Mode::Camera;
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+    if (o.prefetch)
+        logWarning("input.prefetch: this build has no threads (the browser's plain variant); "
+                   "frames are read on the caller's thread");
     canPrefetch = false;
 #endif
     if (canPrefetch && o.prefetch)

@@ -332,6 +332,9 @@ bool uniform(const te::Frame& f) {
 }
 
 TEST(Conversion, ParallelConverterNeverPublishesAHalfConvertedFrame) {
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+    GTEST_SKIP() << "the web build without threads (web-plain) cannot start a thread";
+#endif
     // A writer converts solid-colour NV21 frames of alternating colours with
     // four threads and publishes each; a reader checks that every frame it
     // receives is one colour throughout (a torn frame would mix two).
@@ -387,6 +390,9 @@ TEST(FrameMailbox, LatestFrameWinsAndStaleFramesAreCounted) {
 }
 
 TEST(FrameMailbox, CloseWakesAWaitingReader) {
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+    GTEST_SKIP() << "the web build without threads (web-plain) cannot start a thread";
+#endif
     te::FrameMailbox box;
     std::thread closer([&] {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -158,7 +158,12 @@ TEST(InputOptions, FactoryChoosesTheSourceByMode) {
     o.size = {320, 240};
     o.prefetch = true;
     auto synthetic = te::makeFrameSource(o);
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+    // No threads to read ahead on (web-plain): input.prefetch is ignored there.
+    EXPECT_EQ(dynamic_cast<te::PrefetchSource*>(synthetic.get()), nullptr);
+#else
     EXPECT_NE(dynamic_cast<te::PrefetchSource*>(synthetic.get()), nullptr);
+#endif
     EXPECT_EQ(synthetic->info().mode, "synthetic");
 
     o.mode = te::InputOptions::Mode::Video;
