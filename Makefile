@@ -9,7 +9,7 @@ WERROR ?=
 PREFIX ?= $(CURDIR)/install
 THIRDEYE := $(BUILD)/apps/thirdeye/thirdeye
 
-.PHONY: all deps configure build test demo install asan fuzz format format-check docs api-docs clean web web-serve
+.PHONY: all deps configure build test demo install asan fuzz format format-check docs api-docs clean web web-serve web-test
 
 all: build
 
@@ -59,6 +59,16 @@ web:
 
 web-serve:
 	@scripts/web-serve $(if $(PORT),--port $(PORT))
+
+# The browser build's tests: the portable unit tests compiled to WASM and run
+# under node (every variant), then the headless-Chromium end-to-end tests of
+# out/web (label `web`, in the native build: its thirdeye makes the fixtures).
+web-test: web
+	@for v in $$(scripts/web-deps --list); do \
+	  cmake --build build/web-$$v -j $(JOBS) && ctest --preset web-$$v -j $(JOBS) || exit 1; done
+	@cmake --preset $(PRESET) -DTHIRDEYE_WEB_TESTS=ON $(if $(WERROR),-DTHIRDEYE_WERROR=$(WERROR)) >/dev/null
+	@cmake --build $(BUILD) -j $(JOBS)
+	@ctest --preset $(PRESET) -L web
 
 clean:
 	@rm -rf build
