@@ -80,16 +80,18 @@ public:
     void addInputHandler(InputHandler& handler);
     /// Polled every step: when it becomes true the run ends cleanly (Ctrl-C).
     void setStopFlag(const std::atomic<bool>* flag);
-    /// Opens the input instead of te::makeFrameSource() when it returns a
-    /// source (nullptr: the usual one) — how the browser build supplies its
-    /// camera for input.mode = camera. Call before setup().
+    /// Makes the input from the input options, or returns nullptr for the usual one.
     using SourceFactory = std::function<std::unique_ptr<FrameSource>(const InputOptions&)>;
+    /// Opens the input through `factory` instead of te::makeFrameSource() when
+    /// it returns a source — how the browser build supplies its camera for
+    /// input.mode = camera. Call before setup().
     void setSourceFactory(SourceFactory factory);
+    /// Gives `background` a frame's picture itself; true when it did.
+    using BackgroundSupplier = std::function<bool(const Frame&, Background&)>;
     /// For frames already on the GPU (the browser camera's texture): called
     /// by drawBackground() when render() did not draw on image(); returning
     /// true means it gave `background` the picture (Background::showTexture)
     /// and nothing is uploaded.
-    using BackgroundSupplier = std::function<bool(const Frame&, Background&)>;
     void setBackgroundSupplier(BackgroundSupplier supplier);
 
     /// setup(), step() until false, finish(); returns 0. Throws te::Error.

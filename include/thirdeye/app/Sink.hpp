@@ -81,7 +81,7 @@ public:
     void write(const cv::Mat& bgr) override;
     void close() override;
     std::string describe() const override { return "video " + m_file.string(); }
-    std::int64_t framesWritten() const { return m_frames; }
+    std::int64_t framesWritten() const { return m_frames; } ///< frames written so far
 
     /// The header line (with its '\n') for a `size` frame at `fps`
     /// (30 when fps <= 0; 29.97 is written as 30000:1001).

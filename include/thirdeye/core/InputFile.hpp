@@ -55,14 +55,23 @@ struct Limits {
 
 /// The keys that raise each cap, for messages (and the schema's declaration).
 namespace limitKeys {
-inline constexpr const char* configBytes = "THIRDEYE_MAX_CONFIG_BYTES"; // an environment variable
+/// Limits::configBytes: an environment variable (read before any configuration).
+inline constexpr const char* configBytes = "THIRDEYE_MAX_CONFIG_BYTES";
+/// The key of Limits::calibrationBytes.
 inline constexpr const char* calibrationBytes = "limits.calibrationbytes";
+/// The key of Limits::calibrationDepth.
 inline constexpr const char* calibrationDepth = "limits.calibrationdepth";
+/// The key of Limits::modelBytes.
 inline constexpr const char* modelBytes = "limits.modelbytes";
+/// The key of Limits::modelVertices.
 inline constexpr const char* modelVertices = "limits.modelvertices";
+/// The key of Limits::modelInstances.
 inline constexpr const char* modelInstances = "limits.modelinstances";
+/// The key of Limits::imagePixels.
 inline constexpr const char* imagePixels = "limits.imagepixels";
+/// The key of Limits::imageBytes.
 inline constexpr const char* imageBytes = "limits.imagebytes";
+/// The key of Limits::shaderBytes.
 inline constexpr const char* shaderBytes = "limits.shaderbytes";
 } // namespace limitKeys
 

@@ -34,7 +34,9 @@ namespace te {
 /// that also carries the signal, for the exit code.
 class Interrupted : public Error {
 public:
+    /// `signal` that stopped the work (SIGINT, SIGTERM); `what` says where.
     Interrupted(int signal, const std::string& what) : Error(what), m_signal(signal) {}
+    /// The signal's number.
     int signal() const { return m_signal; }
     /// 128 + the signal's number: 130 for SIGINT, 143 for SIGTERM.
     int exitCode() const { return 128 + m_signal; }
