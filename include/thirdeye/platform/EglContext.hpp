@@ -17,8 +17,12 @@
 
 namespace te {
 
+/// A headless OpenGL 3.3 core context through EGL (no display, no window):
+/// everything is drawn into framebuffer objects.
 class EglContext final : public GlContext {
 public:
+    /// Opens the display `options` chooses and makes the context current;
+    /// throws te::Error naming what EGL refused. `debug`: KHR_debug to te::log.
     explicit EglContext(const EglOptions& options = {}, bool debug = false);
     ~EglContext() override;
 

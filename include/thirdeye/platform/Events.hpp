@@ -44,11 +44,15 @@ enum class MouseButton { Left, Right, Middle, Other };
 /// Modifier bits passed with key and mouse events.
 enum KeyModifier : int { ModShift = 1, ModControl = 2, ModAlt = 4, ModSuper = 8 };
 
+/// What a GlContext calls for window events (any may be empty); te::App sets them.
 struct EventCallbacks {
+    /// A key pressed, repeated or released; `mods` holds KeyModifier bits.
     std::function<void(Key, KeyAction, int mods)> key{};
     /// Button pressed (true) or released, at the cursor position (window pixels, y down).
     std::function<void(MouseButton, bool pressed, double x, double y)> mouseButton{};
+    /// The cursor moved to (x, y) in window pixels, y down.
     std::function<void(double x, double y)> mouseMove{};
+    /// Wheel or touchpad scroll by (dx, dy) notches.
     std::function<void(double dx, double dy)> scroll{};
     /// New framebuffer size in pixels.
     std::function<void(int width, int height)> resize{};
@@ -60,9 +64,13 @@ struct EventCallbacks {
 class InputHandler {
 public:
     virtual ~InputHandler() = default;
+    /// A key event (EventCallbacks::key); true when used.
     virtual bool key(Key /*key*/, KeyAction /*action*/, int /*mods*/) { return false; }
+    /// A button pressed or released; true when used.
     virtual bool mouseButton(MouseButton /*button*/, bool /*pressed*/) { return false; }
+    /// The cursor moved (window pixels, y down); true when used.
     virtual bool mouseMove(double /*x*/, double /*y*/) { return false; }
+    /// A scroll; true when used.
     virtual bool scroll(double /*dx*/, double /*dy*/) { return false; }
 };
 

@@ -35,14 +35,15 @@ inline ContextMode contextModeFromString(const std::string& name) {
     return fromString<ContextMode>(name);
 }
 
+/// How a window is opened (screen.* parameters).
 struct WindowOptions {
-    int width = 1280; // framebuffer size in pixels (ignored when fullscreen)
-    int height = 720;
-    std::string title = "ThirdEye";
-    bool fullscreen = false; // on the primary monitor at its current video mode
-    bool vsync = true;       // swap interval 1 when true, 0 when false
-    bool resizable = true;
-    bool visible = true; // false for tests that only need the window's framebuffer
+    int width = 1280;               ///< framebuffer width in pixels (ignored when fullscreen)
+    int height = 720;               ///< framebuffer height in pixels (ignored when fullscreen)
+    std::string title = "ThirdEye"; ///< window title (the fps is appended)
+    bool fullscreen = false;        ///< on the primary monitor at its current video mode
+    bool vsync = true;              ///< swap interval 1 when true, 0 when false
+    bool resizable = true;          ///< the user may resize the window
+    bool visible = true;            ///< false for tests that only need the window's framebuffer
 };
 
 /// Which EGL platform a headless context uses.
@@ -65,31 +66,39 @@ inline EglPlatform eglPlatformFromString(const std::string& name) {
     return fromString<EglPlatform>(name);
 }
 
+/// How a headless context finds its display.
 struct EglOptions {
-    EglPlatform platform = EglPlatform::Auto;
-    int device = 0; // index into eglQueryDevicesEXT's list for EglPlatform::Device
+    EglPlatform platform = EglPlatform::Auto; ///< which EGL platform
+    int device = 0; ///< index into eglQueryDevicesEXT's list for EglPlatform::Device
 };
 
+/// What createGlContext() makes.
 struct ContextOptions {
-    ContextMode mode = ContextMode::Auto;
-    WindowOptions window{};
-    EglOptions egl{};
-    bool debug = false; // ask for a debug context (KHR_debug messages to te::log)
+    ContextMode mode = ContextMode::Auto; ///< window, headless, or a window when a display exists
+    WindowOptions window{};               ///< for a window
+    EglOptions egl{};                     ///< for a headless context
+    bool debug = false; ///< ask for a debug context (KHR_debug messages to te::log)
 };
 
 /// What the driver reports once the context is current.
 struct GlInfo {
-    std::string vendor, renderer, version, glsl;
-    std::string platform; // "EGL 1.5 surfaceless (Mesa Project)", "GLFW 3.3.8 X11 GLX"
+    std::string vendor;   ///< GL_VENDOR
+    std::string renderer; ///< GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+    std::string version;  ///< GL_VERSION
+    std::string glsl;     ///< GL_SHADING_LANGUAGE_VERSION
+    std::string platform; ///< "EGL 1.5 surfaceless (Mesa Project)", "GLFW 3.3.8 X11 GLX"
 };
 
+/// An OpenGL context made current on the calling thread (see the top of this file).
 class GlContext {
 public:
     virtual ~GlContext() = default;
     GlContext(const GlContext&) = delete;
     GlContext& operator=(const GlContext&) = delete;
 
+    /// Makes the context current on the calling thread.
     virtual void makeCurrent() = 0;
+    /// True for a window (events, a default framebuffer to present).
     virtual bool isWindow() const = 0;
     /// Size of the default framebuffer in pixels; headless contexts have
     /// none (0 x 0) and render into framebuffer objects.
@@ -100,12 +109,16 @@ public:
     virtual void pollEvents() {}
     /// True once the user asked to close the window.
     virtual bool shouldClose() const { return false; }
+    /// Sets the window title (windows only).
     virtual void setTitle(const std::string& /*title*/) {}
     /// Changes the swap interval (windows only).
     virtual void setVsync(bool /*on*/) {}
+    /// Where pollEvents() delivers window events.
     void setCallbacks(EventCallbacks callbacks) { m_callbacks = std::move(callbacks); }
+    /// The callbacks set last.
     const EventCallbacks& callbacks() const { return m_callbacks; }
 
+    /// What the driver reported when the context was made.
     const GlInfo& info() const { return m_info; }
 
 protected:
@@ -113,7 +126,7 @@ protected:
     /// Fills info() from glGetString; call with the context current.
     void queryInfo(std::string platform);
 
-    EventCallbacks m_callbacks;
+    EventCallbacks m_callbacks; ///< for the subclasses' event dispatch
 
 private:
     GlInfo m_info;

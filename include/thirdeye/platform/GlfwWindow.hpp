@@ -15,8 +15,11 @@
 
 namespace te {
 
+/// A window with an OpenGL 3.3 core context through GLFW (X11 or Wayland).
 class GlfwWindow final : public GlContext {
 public:
+    /// Opens the window and makes its context current; throws te::Error when
+    /// there is no display or GLFW fails. `debug`: KHR_debug to te::log.
     explicit GlfwWindow(const WindowOptions& options = {}, bool debug = false);
     ~GlfwWindow() override;
 

@@ -29,11 +29,14 @@
 
 namespace te {
 
+/// How the browser camera source describes itself.
 struct WebCameraOptions {
-    std::string name = "camera"; // for messages ("camera: ...")
-    double fps = 30;             // nominal, for SourceInfo
+    std::string name = "camera"; ///< for messages ("camera: ...")
+    double fps = 30;             ///< nominal, for SourceInfo
 };
 
+/// The page's camera as a FrameSource (input.mode = camera in the browser;
+/// see the top of this file).
 class WebCameraSource final : public FrameSource {
 public:
     /// Throws te::Error when the page has no playing camera (the reason the
@@ -54,7 +57,7 @@ public:
     /// Milliseconds the last capture() spent in JavaScript (the video
     /// upload) and in total.
     double lastJsMs() const { return m_jsMs; }
-    double lastCaptureMs() const { return m_captureMs; }
+    double lastCaptureMs() const { return m_captureMs; } ///< the last capture() in all, ms
 
 protected:
     bool readFrame(Frame& frame) override;

@@ -21,6 +21,7 @@
 
 namespace te {
 
+/// A WebGL2 context on a page's canvas (the browser build's GlContext).
 class WebGlContext final : public GlContext {
 public:
     /// `selector` names the canvas (CSS selector). `options.width/height`
