@@ -21,6 +21,7 @@
 #include <thirdeye/core/CameraModel.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
+#include <thirdeye/core/Stats.hpp>
 #include <thirdeye/input/InputOptions.hpp>
 #include <thirdeye/platform/WebCamera.hpp>
 #include <thirdeye/platform/WebPage.hpp>
@@ -140,12 +141,27 @@ void runDemo(const WebArguments& a) {
     te::webReportStatus("demo " + a.demo + (a.variant.empty() ? "" : " (" + a.variant + ")") +
                         ", input " + app->input().info().name);
     te::webReportReady();
-    te::webRunMainLoop([app] {
+    te::webRunMainLoop([app, lastStep = 0.0]() mutable {
         try {
-            // A camera frame drives a step: each frame is tracked once, and
-            // nothing waits for the camera (a hidden tab simply pauses).
-            if (g_camera && !g_camera->capture())
-                return true;
+            if (g_camera) {
+                // A camera that ended keeps its last frame: paused (nothing
+                // read or tracked), still drawn for the panel and resizes.
+                if (g_camera->ended())
+                    app->setPaused(true);
+                if (app->paused()) {
+                    // No capture while paused: the shown frame's texture
+                    // stays. Redrawn at about the camera's rate.
+                    const double now = te::nowSeconds();
+                    if (now - lastStep < 1.0 / 30)
+                        return true;
+                    lastStep = now;
+                } else if (!g_camera->capture()) {
+                    // A camera frame drives a step: each frame is tracked
+                    // once, and nothing waits for the camera (a hidden tab
+                    // simply pauses).
+                    return true;
+                }
+            }
             if (app->step())
                 return true;
             app->finish();

@@ -151,7 +151,7 @@
     video.muted = true;
     video.playsInline = true;
     await video.play();
-    var cam = { video: video, stream: stream, fresh: true, lastTime: -1, jsMs: 0, frames: 0,
+    var cam = { video: video, stream: stream, track: null, ended: false, fresh: true, lastTime: -1, jsMs: 0, frames: 0,
       callbackMs: 0, useFrameCallback: 'requestVideoFrameCallback' in HTMLVideoElement.prototype };
     if (cam.useFrameCallback) {
       var onFrame = function () {
@@ -170,10 +170,11 @@
     };
     video.addEventListener('resize', fitAspect);
     fitAspect();
-    var track = stream.getVideoTracks()[0];
+    var track = (cam.track = stream.getVideoTracks()[0]);
     var settings = track.getSettings ? track.getSettings() : {};
     if (settings.deviceId) localStorage.setItem(kCameraKey, settings.deviceId);
     track.addEventListener('ended', function () {
+      cam.ended = true; // no frame is taken after this (src/platform/web/camera.js)
       showNotice('<p id="camera-stopped">The camera stopped (unplugged, or the permission was ' +
         'revoked). The last frame stays; reload the page to start it again.</p>');
       te.cameraError = 'camera stopped';

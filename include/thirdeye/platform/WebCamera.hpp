@@ -48,6 +48,9 @@ public:
     /// computes grey, reads it back and publishes it; false when there is
     /// nothing new (or the camera stopped).
     bool capture();
+    /// True once the camera's track has ended (unplugged, permission
+    /// revoked): capture() takes nothing more, the last frame's texture stays.
+    bool ended() const;
     /// The colour texture (GL name) of the captured frame `index`, bottom-up
     /// rows, and its size; 0 when that frame's texture was reused already.
     unsigned textureFor(std::int64_t index, cv::Size& size) const;

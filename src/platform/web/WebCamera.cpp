@@ -16,6 +16,8 @@ int te_camera_poll();
 /// Uploads the current video frame into GL texture `texture` (bound to
 /// TEXTURE_2D, rows flipped bottom-up) and writes its size; 0 on failure.
 int te_camera_upload(unsigned texture, int* width, int* height);
+/// 1 once the camera's track has ended.
+int te_camera_ended();
 }
 
 namespace te {
@@ -240,6 +242,10 @@ bool WebCameraSource::capture() {
     m_mailbox.publish(m_work);
     m_captureMs = (nowSeconds() - t0) * 1e3;
     return true;
+}
+
+bool WebCameraSource::ended() const {
+    return te_camera_ended() != 0;
 }
 
 unsigned WebCameraSource::textureFor(std::int64_t index, cv::Size& size) const {

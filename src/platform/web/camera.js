@@ -1,10 +1,26 @@
 // The browser camera's side of te::WebCameraSource (src/platform/web/WebCamera.cpp),
 // linked with --js-library. The page (web/thirdeye.js) opens the camera and
-// sets Module.teCamera = {video, state, why, fresh, lastTime, jsMs}; these
+// sets Module.teCamera = {video, track, ended, why, fresh, lastTime, jsMs}; these
 // functions only read the <video> and upload it: no pixel passes through
 // JavaScript (texImage2D takes the element itself).
+//
+// Once the track has ended (unplugged, permission revoked, stop()) no frame
+// is taken: Chromium still shows a black frame then (with a frame callback,
+// and readyState stays 4, currentTime goes on), which would replace the
+// last picture. track.readyState is 'ended' from stop() on, before any
+// 'ended' event.
 mergeInto(LibraryManager.library, {
+  te_camera_ended: function() {
+    var cam = Module['teCamera'];
+    return cam && (cam.ended || (cam.track && cam.track.readyState === 'ended')) ? 1 : 0;
+  },
+
+  te_camera_ready__deps: ['te_camera_ended'],
   te_camera_ready: function(why, whyBytes) {
+    if (_te_camera_ended()) {
+      stringToUTF8('the camera stopped (unplugged, or the permission was revoked)', why, whyBytes);
+      return 0;
+    }
     var cam = Module['teCamera'];
     if (cam && cam.video && cam.video.readyState >= 2) return 1;
     var text = cam && cam.why ? cam.why : 'no camera is open in this page';
@@ -14,9 +30,10 @@ mergeInto(LibraryManager.library, {
 
   // A frame not taken yet: requestVideoFrameCallback sets cam.fresh where the
   // browser has it; elsewhere a new currentTime says the same.
+  te_camera_poll__deps: ['te_camera_ended'],
   te_camera_poll: function() {
     var cam = Module['teCamera'];
-    if (!cam || !cam.video || cam.video.readyState < 2) return 0;
+    if (!cam || !cam.video || cam.video.readyState < 2 || _te_camera_ended()) return 0;
     if (cam.useFrameCallback) {
       if (!cam.fresh) return 0;
       cam.fresh = false;
@@ -28,10 +45,11 @@ mergeInto(LibraryManager.library, {
     return 1;
   },
 
+  te_camera_upload__deps: ['te_camera_ended'],
   te_camera_upload: function(texture, width, height) {
     var cam = Module['teCamera'];
     var video = cam && cam.video;
-    if (!video || video.readyState < 2) return 0;
+    if (!video || video.readyState < 2 || _te_camera_ended()) return 0;
     var w = video.videoWidth, h = video.videoHeight;
     if (!w || !h) return 0;
     var t0 = performance.now();
