@@ -54,8 +54,8 @@ public:
 
 private:
     std::filesystem::path m_file;
-    PendingFile m_pending; ///< the video is written under its temporary name
-    double m_fps;
+    PendingFile m_pending;         ///< the video is written under its temporary name
+    [[maybe_unused]] double m_fps; // unused in the browser build (no videoio)
     std::string m_codec;
     std::unique_ptr<cv::VideoWriter> m_writer;
     cv::Size m_size;
