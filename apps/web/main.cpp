@@ -1,5 +1,5 @@
 // thirdeye-web: the demos of apps/demos in the browser. The page
-// (web/thirdeye.js) starts it with arguments made from its URL:
+// (apps/web/site/thirdeye.js) starts it with arguments made from its URL:
 //
 //   --demo shadow [--config /configs/shadow.plf]... [--set key=value]...
 //   [--calibration /calibration/file.yml --calibration-url URL] [--camera]
