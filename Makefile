@@ -9,7 +9,7 @@ WERROR ?=
 PREFIX ?= $(CURDIR)/install
 THIRDEYE := $(BUILD)/apps/thirdeye/thirdeye
 
-.PHONY: all deps configure build test demo install asan fuzz format format-check docs api-docs clean web web-serve
+.PHONY: all deps configure build test demo install asan fuzz format format-check docs api-docs clean web web-serve web-bench
 
 all: build
 
@@ -59,6 +59,16 @@ web:
 
 web-serve:
 	@scripts/web-serve $(if $(PORT),--port $(PORT))
+
+# Tracking per frame, WASM (simd-mt and plain in headless Chromium) against
+# the native build on the same frames, and the site size (docs/web.md). Needs
+# `make build` and `make web` first; WEB_SITE and WEB_BENCH_ARGS (e.g.
+# "--rounds 5 --sizes 1280x720") override the defaults.
+WEB_SITE ?= out/web
+web-bench:
+	@tests/web/install
+	@node bench/web/tracking-ratio.mjs --site $(WEB_SITE) --native $(THIRDEYE) \
+	  --json $(BUILD)/web-bench.json $(WEB_BENCH_ARGS)
 
 clean:
 	@rm -rf build
