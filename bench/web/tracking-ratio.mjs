@@ -139,8 +139,9 @@ const lpad = (s, n) => String(s).padStart(n);
 async function main() {
   const o = parseArgs(process.argv.slice(2));
   const site = resolve(o.site);
-  statSync(join(site, 'bench.html'));
-  statSync(o.native);
+  const need = (p, what) => { try { statSync(p); } catch { throw new Error(`${p} is missing: ${what}`); } };
+  need(join(site, 'bench.html'), 'build the site first (make web), or give --site');
+  need(o.native, 'build the native thirdeye first (make build), or give --native');
   const server = await serve(site, { isolate: true });
   const { browser, close } = await launch();
   const results = [];
