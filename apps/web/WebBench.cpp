@@ -1,5 +1,7 @@
 #include "WebBench.hpp"
 
+#include "TrackingThreads.hpp"
+
 #include <bench/BenchApp.hpp>
 #include <cstdlib>
 #include <memory>
@@ -153,7 +155,9 @@ private:
         m_app->addOverride(std::string("app.pipeline=") + (r.pipelined ? "true" : "false"));
         m_app->addOverride("input.size.width=" + std::to_string(m_spec.width));
         m_app->addOverride("input.size.height=" + std::to_string(m_spec.height));
+        web::setTrackingThreads(false); // setup() tracks the first frame here
         m_app->setup();
+        web::setTrackingThreads(r.pipelined);
         m_readback = m_app->stats().stage("readback");
         m_frameStage = m_app->stats().stage("frame");
         m_frame = m_measured = 0;

@@ -11,6 +11,7 @@
 // A te::Error goes to the page's error element (te::webReportError).
 // window.thirdeye reads markers and timings through the exports below.
 #include "Demos.hpp"
+#include "TrackingThreads.hpp"
 #include "WebBench.hpp"
 
 #include <cstdio>
@@ -136,7 +137,9 @@ void runDemo(const WebArguments& a) {
         bg.showTexture(texture, size);
         return true;
     });
+    te::web::setTrackingThreads(false); // setup() tracks the first frame here
     app->setup();
+    te::web::setTrackingThreads(app->options().pipeline);
     g_app = app;
     te::webReportStatus("demo " + a.demo + (a.variant.empty() ? "" : " (" + a.variant + ")") +
                         ", input " + app->input().info().name);
