@@ -37,8 +37,11 @@ if [ "$mode" = shared ]; then
   test -f "$prefix/lib/libthirdeye_tracking.so" || fail "no libthirdeye_tracking.so installed"
   consumer tracking "$src/consumer-tracking"
   "$work/tracking/tracking-consumer"
-  ldd "$work/tracking/tracking-consumer" | grep -q "$prefix/lib/libthirdeye_tracking.so" \
-    || fail "the consumer does not use the installed shared library"
+  # Captured first: under pipefail, `ldd | grep -q` fails whenever grep exits
+  # before ldd has written its last line (SIGPIPE), which is a matter of timing.
+  libs=$(ldd "$work/tracking/tracking-consumer")
+  [[ "$libs" == *"$prefix/lib/libthirdeye_tracking.so"* ]] \
+    || { echo "$libs"; fail "the consumer does not use the installed shared library"; }
   export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
   test "$(pkg-config --modversion thirdeye)" = "$version" || fail "pkg-config --modversion"
   # shellcheck disable=SC2046 # the flags are words
@@ -54,7 +57,8 @@ test -f "$prefix/lib/cmake/ThirdEye/ThirdEyeConfig.cmake" || fail "no ThirdEyeCo
 test -f "$prefix/include/thirdeye/config/ParameterList.hpp" || fail "headers not installed"
 test -f "$prefix/include/thirdeye/core/Version.hpp" || fail "Version.hpp not installed"
 for f in "$prefix"/lib/libthirdeye_*.a "$prefix/bin/thirdeye"; do
-  if readelf -S "$f" | grep -q '\.debug_info'; then fail "$f carries debug info"; fi
+  sections=$(readelf -S "$f")
+  if [[ "$sections" == *".debug_info"* ]]; then fail "$f carries debug info"; fi
 done
 test -f "$prefix/share/thirdeye/configs/shadow.plf" || fail "configs not installed"
 test -f "$prefix/share/thirdeye/demos/shadow/shadow.cpp" || fail "demo sources not installed"

@@ -17,6 +17,6 @@ echo "$out"
 [[ $rc -eq 0 ]] || { echo "FAIL: exit status $rc"; exit 1; }
 [[ "$out" == *"tracking"*"render"* ]] || { echo "FAIL: no stage timings printed"; exit 1; }
 [[ -n "$(find "$dir" -type f)" ]] || { echo "FAIL: nothing written to $dir"; exit 1; }
-if find "$dir" -name '*.partial*' | grep -q .; then echo "FAIL: a .partial file is left"; exit 1; fi
+if [[ -n "$(find "$dir" -name '*.partial*')" ]]; then echo "FAIL: a .partial file is left"; exit 1; fi
 "$checker" "$dir" "${check[@]}" || exit 1
 echo "ok"
