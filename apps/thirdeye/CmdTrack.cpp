@@ -34,6 +34,7 @@
 #include <optional>
 #include <thirdeye/app/Parameters.hpp>
 #include <thirdeye/config/Schema.hpp>
+#include <thirdeye/config/Value.hpp>
 #include <thirdeye/core/AtomicFile.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
@@ -75,17 +76,6 @@ bool isImage(const std::string& ext) {
     return false;
 }
 
-// A file name as a .plf string value.
-std::string plfString(const std::string& s) {
-    std::string q = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\')
-            q += '\\';
-        q += c;
-    }
-    return q + "\"";
-}
-
 // Splits the positional arguments into configuration files and input files;
 // input files become input.* overrides placed before the user's --set.
 void classify(const std::vector<std::string>& inputs, std::vector<std::filesystem::path>& configs,
@@ -108,12 +98,12 @@ void classify(const std::vector<std::string>& inputs, std::vector<std::filesyste
     if (!images.empty()) {
         std::string list;
         for (const auto& i : images)
-            list += (list.empty() ? "" : ", ") + plfString(i);
+            list += (list.empty() ? "" : ", ") + te::plfQuote(i);
         overrides.push_back("input.mode=image");
         overrides.push_back("input.imagelist=" + list);
     } else if (!videos.empty()) {
         overrides.push_back("input.mode=video");
-        overrides.push_back("input.videofile=" + plfString(videos[0]));
+        overrides.push_back("input.videofile=" + te::plfQuote(videos[0]));
     }
 }
 

@@ -19,6 +19,7 @@
 #include <sstream>
 #include <string>
 #include <thirdeye/app/App.hpp>
+#include <thirdeye/config/Value.hpp>
 #include <thirdeye/core/CameraModel.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
@@ -75,7 +76,9 @@ te::App* g_app = nullptr;
 te::WebCameraSource* g_camera = nullptr;
 std::string g_json;
 
-std::string quoted(const std::string& s) {
+// A JSON string (stage names are plain words; this only keeps the JSON
+// valid). .plf values go through te::plfQuote instead.
+std::string jsonString(const std::string& s) {
     std::string q = "\"";
     for (char c : s) {
         if (c == '"' || c == '\\')
@@ -100,7 +103,7 @@ void runDemo(const WebArguments& a) {
         const std::string name = a.calibrationUrl.empty() ? a.calibration : a.calibrationUrl;
         try {
             (void)te::CameraModel::fromFile(a.calibration);
-            app->addOverride("tracker.calibrationfile=" + quoted(a.calibration));
+            app->addOverride("tracker.calibrationfile=" + te::plfQuote(a.calibration));
         } catch (const te::Error& e) {
             te::webReportError("calibration '" + name + "': " + e.what() +
                                    "; using the generic camera from tracker.fov",
@@ -211,7 +214,7 @@ const char* te_web_stats_json() {
            << ",\"stages\":{";
         bool first = true;
         for (const auto& s : g_app->stats().summary()) {
-            os << (first ? "" : ",") << quoted(s.name) << ":{\"median\":" << s.median
+            os << (first ? "" : ",") << jsonString(s.name) << ":{\"median\":" << s.median
                << ",\"p95\":" << s.p95 << ",\"mean\":" << s.mean << ",\"count\":" << s.count << '}';
             first = false;
         }

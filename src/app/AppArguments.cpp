@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <thirdeye/app/AppArguments.hpp>
+#include <thirdeye/config/Value.hpp>
 #include <thirdeye/core/Error.hpp>
 
 namespace te {
@@ -24,16 +25,8 @@ std::vector<std::string> AppArguments::allOverrides() const {
     if (output) {
         const std::string path = output->string();
         const std::string ext = lowerExtension(*output);
-        // Quote the value: paths may hold characters .plf gives a meaning to.
-        auto quoted = [&] {
-            std::string q = "\"";
-            for (char c : path) {
-                if (c == '"' || c == '\\')
-                    q += '\\';
-                q += c;
-            }
-            return q + "\"";
-        };
+        // Quoted: paths may hold characters .plf gives a meaning to.
+        const auto quoted = [&] { return plfQuote(path); };
         if (ext == ".mp4" || ext == ".avi" || ext == ".mkv" || ext == ".mov" || ext == ".y4m")
             out.push_back("output.video=" + quoted());
         else if ((ext == ".png" || ext == ".jpg") && path.find('%') != std::string::npos)

@@ -82,6 +82,10 @@ std::string Value::toPlf() const {
     return out;
 }
 
+std::string plfQuote(std::string_view s) {
+    return plf::quote(s);
+}
+
 Value Value::fromPlf(std::string_view text, std::string_view origin) {
     try {
         return plf::parseValue(text);

@@ -223,7 +223,7 @@ std::unique_ptr<FrameSource> makeFrameSource(const InputOptions& o) {
             CameraOptions{o.cameraIndex, o.size, o.fps, o.cameraTimeout, o.onError});
         break;
     case InputOptions::Mode::Video:
-        source = std::make_unique<VideoSource>(VideoOptions{o.videoFile, o.loop, o.onError});
+        source = std::make_unique<VideoSource>(VideoFileOptions{o.videoFile, o.loop, o.onError});
         break;
 #endif
     case InputOptions::Mode::Image:

@@ -13,7 +13,7 @@ constexpr const char* kKey = "input.videofile";
 
 } // namespace
 
-VideoSource::VideoSource(VideoOptions options) : m_options(std::move(options)) {
+VideoSource::VideoSource(VideoFileOptions options) : m_options(std::move(options)) {
     setOnError(m_options.onError);
     const std::string& f = m_options.file;
     const std::string prefix = std::string(kKey) + ": cannot open '" + f + "': ";

@@ -85,4 +85,9 @@ private:
     std::variant<std::int64_t, double, bool, std::string, List> m_data;
 };
 
+/// `s` as a .plf string literal, always in quotes (with \" \\ and control
+/// escapes), so that a file name such as `1.5` or `a,b.png` reads back as that
+/// string: for building `key=value` overrides from paths.
+std::string plfQuote(std::string_view s);
+
 } // namespace te

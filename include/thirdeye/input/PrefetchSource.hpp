@@ -6,7 +6,7 @@
 // flight, discards it and starts again from the new position.
 //
 //   auto source = std::make_unique<te::PrefetchSource>(
-//       std::make_unique<te::VideoSource>(te::VideoOptions{"clip.mp4"}));
+//       std::make_unique<te::VideoSource>(te::VideoFileOptions{"clip.mp4"}));
 #pragma once
 
 #include <condition_variable>

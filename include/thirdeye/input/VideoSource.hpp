@@ -24,7 +24,7 @@ class VideoCapture;
 namespace te {
 
 /// The video file to play and how.
-struct VideoOptions {
+struct VideoFileOptions {
     std::string file;                 ///< any format FFmpeg reads
     bool loop = false;                ///< after the last frame, start again (else the stream ends)
     OnError onError = OnError::Error; ///< what a bad frame does
@@ -34,7 +34,7 @@ struct VideoOptions {
 class VideoSource : public FrameSource {
 public:
     /// Opens the file; throws te::Error naming it when it cannot be played.
-    explicit VideoSource(VideoOptions options);
+    explicit VideoSource(VideoFileOptions options);
     ~VideoSource() override;
 
     SourceInfo info() const override;
@@ -48,7 +48,7 @@ protected:
 private:
     void open();
 
-    VideoOptions m_options;
+    VideoFileOptions m_options;
     std::unique_ptr<cv::VideoCapture> m_capture;
     double m_fps = 0;
     std::int64_t m_reportedFrames = -1;

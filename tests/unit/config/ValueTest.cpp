@@ -91,6 +91,19 @@ TEST(Value, ToPlfReadsBackEqual) {
     EXPECT_EQ(Value(Value::List{"a"}).toPlf(), "[a]");
 }
 
+// Paths from the command line become overrides: whatever their text, they
+// must read back as that string, never as a number, list or group.
+TEST(Value, PlfQuoteReadsBackAsTheSameString) {
+    for (const std::string s : {"1.5", "true", "a,b.png", "x y.mp4", "{c}", "q\"uote\\d.png",
+                                "line\nbreak", "", "tab\there", "# not a comment"}) {
+        const std::string text = te::plfQuote(s);
+        EXPECT_EQ(text.front(), '"') << text;
+        const te::Value v = te::Value::fromPlf(text);
+        ASSERT_EQ(v.type(), te::ValueType::String) << text;
+        EXPECT_EQ(v.asString(), s) << text;
+    }
+}
+
 TEST(Value, TypeNames) {
     EXPECT_STREQ(te::toString(ValueType::Int), "int");
     EXPECT_STREQ(te::toString(ValueType::Float), "float");

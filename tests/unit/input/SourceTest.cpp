@@ -299,7 +299,7 @@ TEST(VideoSource, SeeksAndLoops) {
     TempDir dir;
     const std::string path = writeVideo(dir, "clip.avi", 10);
     ASSERT_FALSE(path.empty());
-    te::VideoOptions o{path};
+    te::VideoFileOptions o{path};
     o.loop = true;
     te::VideoSource v(o);
     te::Frame f;
