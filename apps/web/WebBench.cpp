@@ -15,11 +15,6 @@ namespace te::web {
 
 namespace {
 
-// The stages reported, in pipeline order, as BenchRunner reports them.
-const char* const kStages[] = {"input",      "conversion",    "tracking",  "upload",
-                               "background", "shadow pass",   "main pass", "readback",
-                               "present",    "pipeline wait", "frame"};
-
 struct Run {
     BenchCase benchCase;
     int objects;
@@ -180,7 +175,7 @@ private:
                << ",\"stages\":{";
         bool first = true;
         const auto summary = m_app->stats().summary();
-        for (const char* name : kStages)
+        for (const std::string& name : App::pipelineStages())
             for (const auto& s : summary)
                 if (s.name == name && s.count > 0) {
                     m_json << (first ? "" : ",") << '"' << name << "\":{\"median_ms\":" << s.median

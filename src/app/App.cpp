@@ -128,6 +128,13 @@ int App::run() {
     return 0;
 }
 
+const std::vector<std::string>& App::pipelineStages() {
+    static const std::vector<std::string> names = {
+        "input",     "conversion", "tracking", "upload",        "background", "shadow pass",
+        "main pass", "readback",   "present",  "pipeline wait", "frame"};
+    return names;
+}
+
 void App::setup() {
     if (d->setUp)
         return;

@@ -9,12 +9,6 @@ namespace te::bench {
 
 namespace {
 
-// The stages reported, in pipeline order (App's "render" overlaps the
-// last three and is left out).
-const char* const kStages[] = {"input",      "conversion",    "tracking",  "upload",
-                               "background", "shadow pass",   "main pass", "readback",
-                               "present",    "pipeline wait", "frame"};
-
 struct Run {
     BenchCase benchCase;
     int objects;
@@ -131,7 +125,7 @@ private:
         const std::int64_t rssEnd = residentKiB();
         nlohmann::json stages = nlohmann::json::object();
         const auto summary = app.stats().summary();
-        for (const char* name : kStages)
+        for (const std::string& name : App::pipelineStages())
             for (const auto& s : summary)
                 if (s.name == name && s.count > 0)
                     stages[name] = stageJson(s);

@@ -126,6 +126,9 @@ public:
     Schema declaredSchema();
     const AppOptions& options() const; ///< the app.*, screen.* and output.* options read
     Stats& stats();                    ///< per-stage timings (add your own stages)
+    /// The framework's stages in pipeline order, as benchmarks report them
+    /// ("render" overlaps the last passes and is left out; "output" too).
+    static const std::vector<std::string>& pipelineStages();
     /// The last rendered frame as BGR (read back from the render target).
     const cv::Mat& lastOutput();
 
