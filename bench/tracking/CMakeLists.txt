@@ -6,6 +6,8 @@ te_add_executable(bench_tracking_accuracy SOURCES AccuracyBench.cpp
   LIBS te_bench_harness thirdeye::tracking thirdeye::input)
 te_add_executable(bench_tracking_phase SOURCES PhaseSweepBench.cpp
   LIBS te_bench_harness thirdeye::tracking thirdeye::input opencv_imgcodecs)
+te_add_executable(bench_tracking_moving SOURCES MovingSweepBench.cpp
+  LIBS te_bench_harness thirdeye::tracking thirdeye::input opencv_imgcodecs)
 
 if(THIRDEYE_BUILD_TESTS)
   # Each sequence and setting with its figures (tests/bench/expect-figures.sh).
@@ -27,6 +29,11 @@ if(THIRDEYE_BUILD_TESTS)
     "^DICT_4X4_50 total: [0-9]+ markers; ThirdEye default: [0-9]+ missed"
     "^markers OpenCV's default finds and ThirdEye's default misses: [0-9]+"
     -- $<TARGET_FILE:bench_tracking_phase> --quick)
+  add_test(NAME bench_tracking_moving_quick COMMAND ${PROJECT_SOURCE_DIR}/tests/bench/expect-figures.sh
+    "^fast motion / clean +[0-9]+ +[0-9]+ +[0-9]+ \\|"
+    "^fullsearchinterval 10: [0-9]+ missed while tracked, [0-9]+ new or lost, longest run [0-9]+ frames"
+    -- $<TARGET_FILE:bench_tracking_moving> --quick)
   set_tests_properties(bench_tracking_speed_quick bench_tracking_accuracy_quick bench_tracking_phase_quick
+    bench_tracking_moving_quick
     PROPERTIES LABELS bench TIMEOUT 300)
 endif()

@@ -181,9 +181,7 @@ const TrackingResult& MarkerTracker::track(const Frame& frame) {
         if (!reported(d.id)) {
             // Not reported, but followed, so the fast path still searches
             // near it (it may be part of the board).
-            Track& t = trackFor(d.id);
-            t.corners = d.corners;
-            t.lastSeen = m_frameCount;
+            trackFor(d.id).seen(d.corners, m_frameCount);
             continue;
         }
         m_result.markers.emplace_back();
@@ -288,14 +286,13 @@ void MarkerTracker::finishMarker(MarkerInfo& m, double time) {
     if (!duplicate) {
         t.rvec = s.rvec;
         t.tvec = s.tvec;
-        t.corners = m.corners;
         if (m_options.filter.enabled) {
             if (!recent)
                 t.filter.reset();
             t.filter.apply(time, m.rvec, m.tvec);
             m.filtered = true;
         }
-        t.lastSeen = m_frameCount;
+        t.seen(m.corners, m_frameCount);
     }
     m.modelMatrix = modelMatrixFromPose(m.rvec, m.tvec);
 }

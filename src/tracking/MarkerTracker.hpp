@@ -35,6 +35,16 @@ private:
         cv::Vec3d rvec, tvec;             // last chosen, unfiltered pose
         std::array<cv::Point2f, 4> corners{};
         OneEuroPoseFilter filter;
+        // The sighting before the last: the fast path extrapolates the
+        // motion from it (VideoSearch.cpp).
+        std::int64_t prevSeen = -1000000;
+        std::array<cv::Point2f, 4> prevCorners{};
+        void seen(const std::array<cv::Point2f, 4>& c, std::int64_t frame) {
+            prevSeen = lastSeen;
+            prevCorners = corners;
+            corners = c;
+            lastSeen = frame;
+        }
     };
     struct Roi {
         cv::Rect rect;
@@ -81,6 +91,7 @@ private:
     std::vector<Detection> m_detections;
     std::vector<Track> m_tracks;
     std::vector<Roi> m_rois;
+    std::vector<cv::Point2f> m_points; // the fast path's region corners
     std::int64_t m_frameCount = 0;
     int m_sinceFull = 0;
     bool m_forceFull = true;

@@ -17,8 +17,14 @@ bool MarkerTracker::detect(const cv::Mat& gray, bool full) {
     }
     const cv::Rect image(0, 0, gray.cols, gray.rows);
     m_rois.clear();
+    m_points.clear();
     for (const Track& t : m_tracks) {
-        if (t.lastSeen != m_frameCount - 1)
+        // Frames since the track was seen: 1 for the previous frame's
+        // markers; up to fullSearchInterval for one lost since (blurred,
+        // covered for a moment): searched near where it went, so it comes
+        // back before the next full search.
+        const std::int64_t age = m_frameCount - t.lastSeen;
+        if (age < 1 || age > std::max(1, m_options.video.fullSearchInterval))
             continue;
         float minEdge = 1e9f, maxEdge = 0;
         for (int k = 0; k < 4; ++k) {
@@ -26,9 +32,19 @@ bool MarkerTracker::detect(const cv::Mat& gray, bool full) {
             minEdge = std::min(minEdge, e);
             maxEdge = std::max(maxEdge, e);
         }
-        cv::Rect2f box =
-            cv::boundingRect(std::vector<cv::Point2f>(t.corners.begin(), t.corners.end()));
-        const float m = static_cast<float>(m_options.video.roiMargin) * maxEdge + 4.0f;
+        // Where it was and where it would be at the speed and growth of
+        // its last two sightings: fast motion stays inside the region
+        // without a wider margin for every marker.
+        m_points.assign(t.corners.begin(), t.corners.end());
+        if (t.prevSeen == t.lastSeen - 1) {
+            const float a = static_cast<float>(age);
+            for (std::size_t k = 0; k < 4; ++k)
+                m_points.push_back(t.corners[k] + a * (t.corners[k] - t.prevCorners[k]));
+        }
+        const cv::Rect2f box = cv::boundingRect(m_points);
+        const float m = static_cast<float>(m_options.video.roiMargin) * maxEdge *
+                            std::min(2.0f, 0.5f + 0.5f * static_cast<float>(age)) +
+                        4.0f;
         cv::Rect r(cvFloor(box.x - m), cvFloor(box.y - m), cvCeil(box.width + 2 * m),
                    cvCeil(box.height + 2 * m));
         r &= image;

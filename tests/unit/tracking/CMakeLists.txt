@@ -18,3 +18,11 @@ te_add_test(te_tracking_sweep_tests
   LIBS thirdeye::tracking thirdeye::input opencv_imgcodecs
   LABELS unit)
 target_include_directories(te_tracking_sweep_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/tracking)
+
+# The video fast path against a full search on a moving sweep (issue 12);
+# the renderer is the moving benchmark's (bench/tracking/MovingSweep.hpp).
+te_add_test(te_tracking_video_tests
+  SOURCES VideoParityTest.cpp
+  LIBS thirdeye::tracking thirdeye::input opencv_imgcodecs
+  LABELS unit)
+target_include_directories(te_tracking_video_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/tracking)

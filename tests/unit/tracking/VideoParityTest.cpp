@@ -1,0 +1,128 @@
+// The video fast path (tracker.video) against a full search of every frame
+// on a sampled moving sweep (bench_tracking_moving runs it whole; the paths
+// here come from seeds the benchmark does not use): a marker the fast path
+// had in the previous frame and a full search finds must be found at once,
+// a new or lost one within fullsearchinterval - 1 frames (the next full
+// search), and the fast path reports no id that is not shown.
+#include "MovingSweep.hpp"
+
+#include <gtest/gtest.h>
+#include <thirdeye/config/Binder.hpp>
+#include <thirdeye/tracking/Tracker.hpp>
+#include <thirdeye/tracking/TrackerOptions.hpp>
+
+namespace te {
+namespace {
+
+std::unique_ptr<Tracker> tracker(const std::string& dict, int interval) {
+    std::vector<std::string> o = {"tracker.aruco.dictionary=" + dict};
+    if (interval > 0) {
+        o.push_back("tracker.video.enabled=true");
+        o.push_back("tracker.video.fullsearchinterval=" + std::to_string(interval));
+    }
+    return makeTracker(optionsFrom<TrackerOptions>(o),
+                       CameraModel::fromFieldOfView(60, cv::Size(1920, 1080)));
+}
+
+struct Parity {
+    int referenceFound = 0; // marker-frames the full search found
+    int missedTracked = 0;  // ... that the fast path had one frame before and missed
+    int missedNew = 0;      // ... that it did not have and missed
+    int longest = 0;        // longest run of such frames
+    int wrong = 0;          // fast-path detections of no shown marker
+    int fastFrames = 0;     // frames the fast path did not search whole
+};
+
+Parity compare(moving::Scenario sc, const std::string& dict, moving::Condition cond,
+               std::uint64_t seed, int interval, int frames) {
+    const moving::Video v = moving::makeVideo(sc, dict, frames, seed);
+    moving::Renderer renderer(dict);
+    auto full = tracker(dict, 0);
+    auto fast = tracker(dict, interval);
+    moving::LossRuns runs;
+    std::map<int, bool> had;
+    Parity p;
+    for (std::size_t fi = 0; fi < v.frames.size(); ++fi) {
+        const auto& truth = v.frames[fi];
+        Frame f;
+        f.pixels = renderer.render(truth, cond, static_cast<unsigned>(seed + fi));
+        f.format = PixelFormat::GRAY;
+        f.size = v.image;
+        f.index = static_cast<std::int64_t>(fi);
+        f.mediaTime = static_cast<double>(fi) / 30;
+        std::vector<char> ref(truth.size(), 0), got(truth.size(), 0);
+        for (const MarkerInfo& m : full->track(f).markers) {
+            const int i = moving::match(truth, m.id, m.corners);
+            if (i >= 0)
+                ref[static_cast<std::size_t>(i)] = 1;
+        }
+        const TrackingResult& r = fast->track(f);
+        p.fastFrames += r.fullSearch ? 0 : 1;
+        for (const MarkerInfo& m : r.markers) {
+            const int i = moving::match(truth, m.id, m.corners);
+            if (i >= 0)
+                got[static_cast<std::size_t>(i)] = 1;
+            else
+                ++p.wrong;
+        }
+        std::vector<moving::LossRuns::Seen> seen;
+        std::map<int, bool> now;
+        for (std::size_t i = 0; i < truth.size(); ++i) {
+            p.referenceFound += ref[i];
+            if (ref[i] && !got[i])
+                ++(had[truth[i].id] ? p.missedTracked : p.missedNew);
+            seen.push_back({truth[i].id, ref[i] != 0, got[i] != 0});
+            now[truth[i].id] = got[i] != 0;
+        }
+        had = now;
+        runs.frame(seen);
+    }
+    p.longest = runs.longest;
+    return p;
+}
+
+struct Case {
+    moving::Scenario scenario;
+    const char* dictionary;
+    moving::Condition condition;
+};
+
+void expectParity(const std::vector<Case>& cases, int interval, int frames) {
+    std::uint64_t seed = 1000; // the benchmark's seeds start at 1
+    for (const Case& c : cases) {
+        const Parity p = compare(c.scenario, c.dictionary, c.condition, seed++, interval, frames);
+        const std::string what = std::string(moving::name(c.scenario)) + ", " + c.dictionary +
+                                 ", " + moving::name(c.condition) + ", fullsearchinterval " +
+                                 std::to_string(interval);
+        // The sweep must show markers, and the fast path must be in use.
+        EXPECT_GT(p.referenceFound, frames / 2) << what;
+        EXPECT_GT(p.fastFrames, 0) << what;
+        EXPECT_EQ(p.missedTracked, 0) << what;
+        EXPECT_LT(p.longest, interval) << what << ": " << p.missedNew << " new or lost misses";
+        EXPECT_EQ(p.wrong, 0) << what;
+    }
+}
+
+TEST(VideoParity, FastPathKeepsWhatAFullSearchFinds) {
+    expectParity({{moving::Scenario::Fast, "DICT_4X4_50", moving::Condition::MotionBlur},
+                  {moving::Scenario::Jerky, "DICT_6X6_250", moving::Condition::Clean},
+                  {moving::Scenario::Zoom, "DICT_4X4_50", moving::Condition::Noise4},
+                  {moving::Scenario::Spin, "DICT_6X6_250", moving::Condition::Jpeg75},
+                  {moving::Scenario::Tilt, "DICT_4X4_50", moving::Condition::Clean},
+                  {moving::Scenario::Border, "DICT_6X6_250", moving::Condition::Clean},
+                  {moving::Scenario::Several, "DICT_6X6_250", moving::Condition::MotionBlur}},
+                 10, 30);
+}
+
+// New markers: a marker joining tracked ones, and one that jumps around,
+// with the default interval and a short one.
+TEST(VideoParity, NewMarkersAreFoundByTheNextFullSearch) {
+    const std::vector<Case> cases = {
+        {moving::Scenario::Joining, "DICT_4X4_50", moving::Condition::Clean},
+        {moving::Scenario::Sudden, "DICT_6X6_250", moving::Condition::Noise4}};
+    expectParity(cases, 10, 36);
+    expectParity(cases, 4, 24);
+}
+
+} // namespace
+} // namespace te
