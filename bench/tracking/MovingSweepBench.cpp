@@ -223,13 +223,17 @@ int main(int argc, char** argv) {
     header();
     Row total;
     std::map<int, Row> byCondition;
-    unsigned s = static_cast<unsigned>(seed);
     for (moving::Scenario sc : scenarios)
         for (moving::Condition c : conds) {
             Row row;
-            for (const auto& d : dicts) {
-                const unsigned videoSeed = s++;
-                row.add(runVideo(moving::makeVideo(sc, d, frames, videoSeed), c, videoSeed * 31));
+            for (std::size_t di = 0; di < dicts.size(); ++di) {
+                // The same video for a scenario, condition and dictionary
+                // whether or not the others run.
+                const unsigned videoSeed = static_cast<unsigned>(
+                    seed + (static_cast<int>(sc) * 4 + static_cast<int>(c)) * 2 +
+                    static_cast<int>(di));
+                row.add(runVideo(moving::makeVideo(sc, dicts[di], frames, videoSeed), c,
+                                 videoSeed * 31));
             }
             print(std::string(moving::name(sc)) + " / " + moving::name(c), row);
             std::fflush(stdout);

@@ -85,14 +85,18 @@ struct Case {
     moving::Scenario scenario;
     const char* dictionary;
     moving::Condition condition;
+    std::uint64_t seed = 0; // 0: the next of the test's own
 };
 
 void expectParity(const std::vector<Case>& cases, int interval, int frames) {
     std::uint64_t seed = 1000; // the benchmark's seeds start at 1
     for (const Case& c : cases) {
-        const Parity p = compare(c.scenario, c.dictionary, c.condition, seed++, interval, frames);
+        const std::uint64_t videoSeed = c.seed ? c.seed : seed++;
+        const Parity p =
+            compare(c.scenario, c.dictionary, c.condition, videoSeed, interval, frames);
         const std::string what = std::string(moving::name(c.scenario)) + ", " + c.dictionary +
-                                 ", " + moving::name(c.condition) + ", fullsearchinterval " +
+                                 ", " + moving::name(c.condition) + ", seed " +
+                                 std::to_string(videoSeed) + ", fullsearchinterval " +
                                  std::to_string(interval);
         // The sweep must show markers, and the fast path must be in use.
         EXPECT_GT(p.referenceFound, frames / 2) << what;
@@ -112,6 +116,19 @@ TEST(VideoParity, FastPathKeepsWhatAFullSearchFinds) {
                   {moving::Scenario::Border, "DICT_6X6_250", moving::Condition::Clean},
                   {moving::Scenario::Several, "DICT_6X6_250", moving::Condition::MotionBlur}},
                  10, 30);
+}
+
+// Markers lost for a frame or two among tracked ones (three fast, blurred
+// markers: a full search finds each in most frames, not all) must come back
+// before the next full search would find them. Seeds 75 and 76 are the
+// benchmark's videos of this case, where fullsearchinterval 10 lost one for
+// 28 frames before the lost markers' regions were searched.
+TEST(VideoParity, LostMarkersAreSearchedAgainAtOnce) {
+    expectParity({{moving::Scenario::Several, "DICT_4X4_50", moving::Condition::MotionBlur, 75},
+                  {moving::Scenario::Several, "DICT_6X6_250", moving::Condition::MotionBlur, 76},
+                  {moving::Scenario::Several, "DICT_4X4_50", moving::Condition::MotionBlur},
+                  {moving::Scenario::Several, "DICT_4X4_50", moving::Condition::Jpeg75}},
+                 10, 40);
 }
 
 // New markers: a marker joining tracked ones, and one that jumps around,
