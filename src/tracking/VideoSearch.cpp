@@ -1,7 +1,9 @@
 // MarkerTracker's search for markers: the whole frame, or on the video fast
 // path (tracker.video) only regions around the markers of the previous
-// frame, merged so no marker is found twice, with a full search at once
-// when one of them is not found again.
+// frame (extended along their last motion) and around markers lost in the
+// last fullSearchInterval frames, merged so no marker is found twice, with
+// a full search at once when a marker of the previous frame is not found
+// again. bench_tracking_moving measures it against a full search.
 #include "MarkerTracker.hpp"
 
 #include <algorithm>
