@@ -479,6 +479,7 @@ public:
             if (s.reference) {
                 ++misses;
                 r.open = true;
+                longestMisses = std::max(longestMisses, ++r.misses);
             }
             if (r.open)
                 longest = std::max(longest, ++r.length);
@@ -487,10 +488,14 @@ public:
     void endAll() { m_runs.clear(); } ///< a new video starts
     int misses = 0;                   ///< marker-frames the reference found and the follower not
     int longest = 0;                  ///< the longest run, frames
+    /// The most misses in one run: frames of it where the reference found
+    /// the marker (a run can be longer when the reference finds it only in
+    /// some of its frames).
+    int longestMisses = 0;
 
 private:
     struct Run {
-        int length = 0;
+        int length = 0, misses = 0;
         bool open = false;
     };
     std::map<int, Run> m_runs;

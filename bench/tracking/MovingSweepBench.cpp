@@ -43,7 +43,7 @@ struct Figures {
     int frames = 0;
     double cpu = 0; // ms, summed
     // Against the full search (fast path) or nothing (others).
-    int missTracked = 0, missUntracked = 0, longest = 0;
+    int missTracked = 0, missUntracked = 0, longest = 0, longestMisses = 0;
     // Marker-frames OpenCV's default finds and this one misses.
     int cvOnly = 0;
     void add(const Figures& o) {
@@ -55,6 +55,7 @@ struct Figures {
         missTracked += o.missTracked;
         missUntracked += o.missUntracked;
         longest = std::max(longest, o.longest);
+        longestMisses = std::max(longestMisses, o.longestMisses);
         cvOnly += o.cvOnly;
     }
 };
@@ -163,6 +164,7 @@ Row runVideo(const moving::Video& v, moving::Condition cond, unsigned seed) {
             had[static_cast<std::size_t>(k)] = now;
             runs[static_cast<std::size_t>(k)].frame(seen);
             fg.longest = runs[static_cast<std::size_t>(k)].longest;
+            fg.longestMisses = runs[static_cast<std::size_t>(k)].longestMisses;
         }
     }
     return row;
@@ -217,7 +219,9 @@ int main(int argc, char** argv) {
                 "Misses are marker-frames a full search finds and the fast path does not: trk = "
                 "the fast path had the marker in the previous frame (must be 0: it searches the "
                 "whole frame at once), new = it did not (a new or lost marker: found at the next "
-                "full search); run = longest such run in frames; cv = marker-frames OpenCV's "
+                "full search); run = longest such run in frames, "
+                "from the miss until the fast path has the marker again (frames where the full "
+                "search misses it too included); cv = marker-frames OpenCV's "
                 "default finds and this setting misses.\n\n",
                 frames, seed, "DICT_4X4_50 and DICT_6X6_250");
     header();
@@ -249,10 +253,11 @@ int main(int argc, char** argv) {
         const Figures& f = total.f[static_cast<std::size_t>(d)];
         const int interval = kIntervals[d - 1];
         std::printf("fullsearchinterval %d: %d missed while tracked, %d new or lost, longest run "
-                    "%d frames (goal <= %d), %d wrong ids; cpu %.2f ms/frame against full %.2f "
-                    "(%.1fx) and OpenCV %.2f (%.1fx)\n",
-                    interval, f.missTracked, f.missUntracked, f.longest, interval, f.wrong,
-                    f.cpu / f.frames, total.f[kFull].cpu / total.f[kFull].frames,
+                    "%d frames (goal <= %d; at most %d of a run's frames found by the full "
+                    "search), %d wrong ids; cpu %.2f ms/frame against full %.2f (%.1fx) and "
+                    "OpenCV %.2f (%.1fx)\n",
+                    interval, f.missTracked, f.missUntracked, f.longest, interval, f.longestMisses,
+                    f.wrong, f.cpu / f.frames, total.f[kFull].cpu / total.f[kFull].frames,
                     (total.f[kFull].cpu / total.f[kFull].frames) / (f.cpu / f.frames),
                     total.f[kCv].cpu / total.f[kCv].frames,
                     (total.f[kCv].cpu / total.f[kCv].frames) / (f.cpu / f.frames));
