@@ -30,3 +30,17 @@ if(THIRDEYE_BUILD_TESTS)
   set_tests_properties(bench_tracking_speed_quick bench_tracking_accuracy_quick bench_tracking_phase_quick
     PROPERTIES LABELS bench TIMEOUT 300)
 endif()
+
+# Decision margins of true markers and false ids: the data behind the
+# mindecisionmargin defaults (docs/tracking.md).
+te_add_executable(bench_tracking_margin SOURCES MarginBench.cpp
+  LIBS te_bench_harness thirdeye::tracking thirdeye::input opencv_imgcodecs)
+target_compile_definitions(bench_tracking_margin PRIVATE
+  THIRDEYE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+if(THIRDEYE_BUILD_TESTS)
+  add_test(NAME bench_tracking_margin_quick COMMAND ${PROJECT_SOURCE_DIR}/tests/bench/expect-figures.sh
+    "^DICT_4X4_50 +true +[0-9]+: min +-?[0-9]+\\.[0-9]+ .* default [0-9.]+: true lost 0, false kept 0"
+    "^tag16h5 +true +[0-9]+: min +-?[0-9]+\\.[0-9]+ .* default [0-9.]+: true lost 0, false kept 0"
+    -- $<TARGET_FILE:bench_tracking_margin> --quick)
+  set_tests_properties(bench_tracking_margin_quick PROPERTIES LABELS bench TIMEOUT 300)
+endif()

@@ -39,6 +39,12 @@ int aprilTagMaxHamming(const AprilTagOptions& o) {
     return o.family == "tag16h5" || o.family == "tag25h9" ? 0 : 1;
 }
 
+double aprilTagMinDecisionMargin(const AprilTagOptions& o) {
+    if (o.minDecisionMargin >= 0)
+        return o.minDecisionMargin;
+    return 0; // TODO measured
+}
+
 AprilTagBackend::AprilTagBackend(const AprilTagOptions& options)
     : m_options(options), m_familyHandle(detectableFamily(options.family)),
       m_family(m_familyHandle.aprilTagFamily()) {
@@ -49,6 +55,7 @@ AprilTagBackend::AprilTagBackend(const AprilTagOptions& options)
     m_detector->nthreads = std::max(1, options.threads);
     m_detector->refine_edges = options.refineEdges;
     m_detector->decode_sharpening = options.decodeSharpening;
+    m_minDecisionMargin = aprilTagMinDecisionMargin(options);
 }
 
 AprilTagBackend::~AprilTagBackend() {
@@ -71,7 +78,7 @@ void AprilTagBackend::detect(const cv::Mat& gray, double /*minSidePx*/, cv::Poin
     for (int i = 0; i < zarray_size(detections); ++i) {
         apriltag_detection_t* det = nullptr;
         zarray_get(detections, i, &det);
-        if (det->decision_margin < m_options.minDecisionMargin)
+        if (det->decision_margin < m_minDecisionMargin)
             continue;
         Detection d;
         d.id = det->id;
@@ -140,8 +147,8 @@ void describeAprilTag(Binder& tracker, TrackerOptions& o) {
         .range(-1, 3);
     ap.field("mindecisionmargin", &at.minDecisionMargin,
              "Drop detections whose decision margin (AprilTag's confidence: mean distance of "
-             "the bits from the threshold) is lower; 0 keeps all")
-        .range(0, 255)
+             "the bits from the threshold) is lower; -1: per family (FAMILYDEFAULTS); 0 keeps all")
+        .range(-1, 255)
         .unit("grey levels");
 
     if (!tracker.reading() || o.backend != "apriltag")

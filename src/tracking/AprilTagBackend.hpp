@@ -16,6 +16,9 @@ namespace te {
 /// The bit errors corrected for `options` (maxHamming, or the family's safe
 /// default when it is -1).
 int aprilTagMaxHamming(const AprilTagOptions& options);
+/// The smallest decision margin kept for `options` (minDecisionMargin, or
+/// the family's default when it is -1).
+double aprilTagMinDecisionMargin(const AprilTagOptions& options);
 
 class AprilTagBackend final : public MarkerDetector {
 public:
@@ -32,6 +35,7 @@ public:
 
 private:
     AprilTagOptions m_options;
+    double m_minDecisionMargin = 0; // aprilTagMinDecisionMargin(m_options)
     MarkerFamily m_familyHandle; // owns the family (shared, immutable)
     apriltag_family* m_family = nullptr;
     apriltag_detector* m_detector = nullptr;

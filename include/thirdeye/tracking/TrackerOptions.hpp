@@ -78,6 +78,10 @@ struct ArucoOptions {
     /// DICT_APRILTAG_16h5 and _25h9 (too few bits between codes: corrected
     /// reads there are mostly false ids), OpenCV's 0.6 otherwise.
     double errorCorrectionRate = -1;
+    /// Markers whose least certain cell is nearer the black/white threshold
+    /// than this fraction of half the contrast are dropped (CodeMargin.hpp);
+    /// -1: per dictionary (arucoMinDecisionMargin), 0: none.
+    double minDecisionMargin = -1;
     bool detectInverted = false; ///< also white-on-black markers
     /// ArUco3: the candidates detectMarkers rejects are read again at full
     /// resolution from edge-refined corners (ArucoBackend.cpp says why).
@@ -98,8 +102,9 @@ struct AprilTagOptions {
     /// leave too little room: corrected decodes there are mostly false ids),
     /// 1 otherwise.
     int maxHamming = -1;
-    /// Detections with a lower decision margin are dropped (0: none).
-    double minDecisionMargin = 0;
+    /// Detections with a lower decision margin (grey levels) are dropped;
+    /// -1: per family (aprilTagMinDecisionMargin), 0: none.
+    double minDecisionMargin = -1;
 };
 
 /// Pose estimation (tracker.pose.*).

@@ -5,12 +5,14 @@
 // ChArUco photo with its markers painted over (a chessboard, a hand), and
 // generated noise and textures. The rate with error correction raised is
 // printed, not asserted.
+#include "MarkerFree.hpp"
+
 #include <SharedData.hpp>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <iostream>
 #include <opencv2/aruco.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include <thirdeye/core/Error.hpp>
 #include <thirdeye/config/Binder.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
 #include <thirdeye/tracking/DetectorRegistry.hpp>
@@ -18,60 +20,6 @@
 
 namespace te {
 namespace {
-
-// Paints the DICT_6X6_250 markers of `img` over (their quads grown by half
-// a side, filled with the image's median grey).
-cv::Mat masked(const cv::Mat& grey) {
-    cv::Mat out = grey.clone();
-    std::vector<std::vector<cv::Point2f>> corners;
-    std::vector<int> ids;
-    cv::aruco::detectMarkers(grey, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_6X6_250),
-                             corners, ids);
-    for (const auto& c : corners) {
-        const cv::Point2f m = (c[0] + c[1] + c[2] + c[3]) * 0.25f;
-        std::vector<cv::Point> poly;
-        for (const auto& p : c)
-            poly.push_back(m + (p - m) * 1.5f);
-        cv::fillConvexPoly(out, poly, cv::Scalar(150));
-    }
-    return out;
-}
-
-std::vector<std::pair<std::string, cv::Mat>> images() {
-    std::vector<std::pair<std::string, cv::Mat>> out;
-    if (auto dir = test::findSharedData()) {
-        for (const char* f : {"photos/singlemarkersoriginal.jpg", "photos/choriginal.jpg"}) {
-            const cv::Mat g = cv::imread((*dir / f).string(), cv::IMREAD_GRAYSCALE);
-            if (!g.empty())
-                out.emplace_back(std::string(f) + " (markers masked)", masked(g));
-        }
-    }
-    cv::RNG rng(12);
-    cv::Mat noise(480, 640, CV_8UC1);
-    rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
-    out.emplace_back("uniform noise", noise.clone());
-    for (double sigma : {1.5, 3.0, 6.0}) {
-        cv::Mat b;
-        cv::GaussianBlur(noise, b, cv::Size(0, 0), sigma);
-        cv::normalize(b, b, 0, 255, cv::NORM_MINMAX);
-        out.emplace_back("blurred noise sigma " + std::to_string(sigma), b);
-    }
-    // Overlapping rectangles of random greys: many square-ish candidates.
-    cv::Mat rects(720, 1280, CV_8UC1, cv::Scalar(180));
-    for (int i = 0; i < 400; ++i) {
-        const int x = rng.uniform(0, 1200), y = rng.uniform(0, 680);
-        const int w = rng.uniform(10, 120), h = rng.uniform(10, 120);
-        cv::rectangle(rects, cv::Rect(x, y, w, h), cv::Scalar(rng.uniform(0, 256)), cv::FILLED);
-    }
-    out.emplace_back("random rectangles", rects);
-    // Text-like strokes.
-    cv::Mat text(480, 640, CV_8UC1, cv::Scalar(235));
-    for (int i = 0; i < 60; ++i)
-        cv::putText(text, "ThirdEye 0123 #[]", {rng.uniform(0, 500), rng.uniform(20, 470)},
-                    cv::FONT_HERSHEY_SIMPLEX, rng.uniform(0.4, 1.5), cv::Scalar(20), 2);
-    out.emplace_back("text", text);
-    return out;
-}
 
 int falseIds(const std::string& backend, const std::vector<std::string>& overrides,
              const std::vector<std::pair<std::string, cv::Mat>>& imgs, std::string& where) {
@@ -88,20 +36,10 @@ int falseIds(const std::string& backend, const std::vector<std::string>& overrid
     return n;
 }
 
-// Open (issue 12; docs/tracking.md), excluded below: every
-// DICT_4X4_* reads id 17 on the masked desk photo with 0 bits corrected (a
-// real pattern there is a valid 4x4 code; OpenCV's default reads it too),
-// and tag16h5 reads id 4 on uniform noise even at maxhamming 0.
-bool knownOpen(const std::string& set) {
-    return set.rfind("DICT_4X4_", 0) == 0 || set == "tag16h5";
-}
-
 TEST(FalsePositive, NoIdsOnMarkerFreeImagesWithDefaults) {
-    const auto imgs = images();
+    const auto imgs = markerfree::images(test::findSharedData());
     int raisedAruco = 0, raisedAprilTag = 0;
     for (const auto& dict : arucoDictionaryNames()) {
-        if (knownOpen(dict))
-            continue;
         std::string where;
         EXPECT_EQ(falseIds("aruco", {"tracker.aruco.dictionary=" + dict}, imgs, where), 0)
             << dict << ":" << where;
@@ -111,8 +49,6 @@ TEST(FalsePositive, NoIdsOnMarkerFreeImagesWithDefaults) {
             imgs, w2);
     }
     for (const auto& fam : aprilTagFamilyNames()) {
-        if (knownOpen(fam))
-            continue;
         std::string where;
         EXPECT_EQ(falseIds("apriltag",
                            {"tracker.backend=apriltag", "tracker.apriltag.family=" + fam}, imgs,
@@ -128,6 +64,97 @@ TEST(FalsePositive, NoIdsOnMarkerFreeImagesWithDefaults) {
     std::cout << "false ids on " << imgs.size() << " marker-free images: aruco with "
               << "errorcorrectionrate 1 (all dictionaries): " << raisedAruco
               << "; apriltag with maxhamming 2 (all families): " << raisedAprilTag << "\n";
+}
+
+// The aruco backend's decision margin (src/tracking/CodeMargin.hpp): a
+// clean marker reads with every cell far from the threshold; one cell
+// painted near the threshold (still read right, or corrected) brings it
+// down, and the default minimum drops it while 0 keeps it.
+struct Painted {
+    cv::Mat img;
+    cv::Rect cell; // image pixels of data cell (2, 3)
+};
+
+Painted drawn(const std::string& dict, int id) {
+    const auto d = arucoDictionary(dict);
+    const int cells = d->markerSize + 2, cellPx = 16;
+    cv::Mat m;
+    cv::aruco::drawMarker(d, id, cells * cellPx, m, 1);
+    Painted p{cv::Mat(320, 320, CV_8UC1, cv::Scalar(205)), {}};
+    m.copyTo(p.img(cv::Rect(80, 70, m.cols, m.rows)));
+    p.cell = cv::Rect(80 + 3 * cellPx, 70 + 4 * cellPx, cellPx, cellPx);
+    return p;
+}
+
+std::vector<Detection> arucoFinds(const cv::Mat& img, const std::string& dict,
+                                  const std::string& minMargin) {
+    std::vector<std::string> o = {"tracker.aruco.dictionary=" + dict};
+    if (!minMargin.empty())
+        o.push_back("tracker.aruco.mindecisionmargin=" + minMargin);
+    std::vector<Detection> out;
+    findDetectorBackend("aruco").create(optionsFrom<TrackerOptions>(o))->detect(img, 0, {0, 0},
+                                                                                out);
+    return out;
+}
+
+TEST(DecisionMargin, CleanMarkerIsSureAGreyCellIsNot) {
+    for (const char* dict : {"DICT_4X4_50", "DICT_6X6_250"}) {
+        Painted p = drawn(dict, 7);
+        auto clean = arucoFinds(p.img, dict, "");
+        ASSERT_EQ(clean.size(), 1u) << dict;
+        EXPECT_EQ(clean[0].id, 7);
+        EXPECT_GT(clean[0].decisionMargin, 0.9f) << dict;
+        EXPECT_EQ(clean[0].hamming, 0) << dict;
+        // The cell's own colour moved 90 % of the way to the other one.
+        const bool white = p.img.at<uchar>(p.cell.y + 8, p.cell.x + 8) > 128;
+        p.img(p.cell).setTo(cv::Scalar(white ? 255 - 0.45 * 255 : 0.45 * 255));
+        auto kept = arucoFinds(p.img, dict, "0");
+        ASSERT_EQ(kept.size(), 1u) << dict << ": with the minimum off";
+        EXPECT_EQ(kept[0].id, 7);
+        EXPECT_LT(kept[0].decisionMargin, 0.2f) << dict;
+        EXPECT_TRUE(arucoFinds(p.img, dict, "").empty()) << dict << ": with the default minimum";
+        // Blur and noise lower the margin, but not to where it is dropped.
+        Painted q = drawn(dict, 7);
+        cv::GaussianBlur(q.img, q.img, cv::Size(0, 0), 1.5);
+        cv::Mat n(q.img.size(), CV_16SC1);
+        cv::RNG(3).fill(n, cv::RNG::NORMAL, 0, 6);
+        cv::Mat f;
+        q.img.convertTo(f, CV_16SC1);
+        f += n;
+        f.convertTo(q.img, CV_8UC1);
+        auto degraded = arucoFinds(q.img, dict, "");
+        ASSERT_EQ(degraded.size(), 1u) << dict << ": blurred and noisy";
+        EXPECT_LT(degraded[0].decisionMargin, clean[0].decisionMargin) << dict;
+    }
+}
+
+TEST(DecisionMargin, BorderCellNearTheThresholdLowersTheMargin) {
+    Painted p = drawn("DICT_6X6_250", 7);
+    p.img(cv::Rect(80 + 16 * 3, 70, 16, 16)).setTo(cv::Scalar(0.45 * 255));
+    auto kept = arucoFinds(p.img, "DICT_6X6_250", "0");
+    ASSERT_EQ(kept.size(), 1u);
+    EXPECT_LT(kept[0].decisionMargin, 0.2f);
+}
+
+std::string optionsError(const std::vector<std::string>& o) {
+    try {
+        optionsFrom<TrackerOptions>(o);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(DecisionMargin, BadValuesAreRejectedNamingTheKey) {
+    using ::testing::HasSubstr;
+    for (const char* v : {"1.5", "-2", "high"}) {
+        const std::string e = optionsError({std::string("tracker.aruco.mindecisionmargin=") + v});
+        EXPECT_THAT(e, HasSubstr("tracker.aruco.mindecisionmargin")) << v;
+    }
+    EXPECT_THAT(optionsError({"tracker.aruco.mindecisionmargin=1.5"}), HasSubstr("-1 to 1"));
+    EXPECT_THAT(optionsError({"tracker.apriltag.mindecisionmargin=-3"}),
+                HasSubstr("tracker.apriltag.mindecisionmargin"));
+    EXPECT_THAT(optionsError({"tracker.apriltag.mindecisionmargin=-3"}), HasSubstr("-1 to 255"));
 }
 
 } // namespace

@@ -1,0 +1,254 @@
+#include "CodeMargin.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <opencv2/imgproc.hpp>
+#include <thirdeye/config/Binder.hpp>
+#include <thirdeye/tracking/TrackerOptions.hpp>
+
+namespace te {
+
+namespace {
+
+// Bilinear grey value at (x, y), clamped to the image.
+float sampleClamped(const cv::Mat& g, float x, float y) {
+    x = std::clamp(x, 0.0f, static_cast<float>(g.cols - 1));
+    y = std::clamp(y, 0.0f, static_cast<float>(g.rows - 1));
+    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+    const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
+    const uchar* r0 = g.ptr<uchar>(y0);
+    const uchar* r1 = g.ptr<uchar>(std::min(y0 + 1, g.rows - 1));
+    const int x1 = std::min(x0 + 1, g.cols - 1);
+    return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x1]);
+}
+
+struct Cell {
+    float x = 0, y = 0; // centre, in cells from the marker's centre / half its side
+    float mean = 0;
+    bool white = false, border = false, used = true;
+};
+
+// Least squares v = a + b x + c y + k [white]: a shared gradient, a black
+// level a and a contrast k. Returns false when it is not determined.
+bool fitLevels(const std::vector<Cell>& cells, cv::Vec4d& p) {
+    cv::Matx44d A = cv::Matx44d::zeros();
+    cv::Vec4d r(0, 0, 0, 0);
+    int whites = 0, blacks = 0;
+    for (const Cell& c : cells) {
+        if (!c.used)
+            continue;
+        const cv::Vec4d f(1, c.x, c.y, c.white ? 1 : 0);
+        A += f * f.t();
+        r += f * static_cast<double>(c.mean);
+        (c.white ? whites : blacks) += 1;
+    }
+    if (whites == 0 || blacks < 3)
+        return false;
+    return cv::solve(A, r, p, cv::DECOMP_SVD);
+}
+
+CodeMargin margin(const cv::Mat& gray, const std::vector<cv::Point2f>& c,
+                  const cv::aruco::Dictionary& dict, int id, int border, bool inverted) {
+    CodeMargin out;
+    if (c.size() != 4 || gray.empty() || id < 0 || id >= dict.bytesList.rows)
+        return out;
+    const int bits = dict.markerSize, n = bits + 2 * border;
+    const cv::Mat code = cv::aruco::Dictionary::getBitsFromByteList(dict.bytesList.row(id), bits);
+    // Marker coordinates in cells (0..n) -> image.
+    const std::array<cv::Point2f, 4> src = {cv::Point2f(0, 0), cv::Point2f(static_cast<float>(n), 0),
+                                            cv::Point2f(static_cast<float>(n), static_cast<float>(n)),
+                                            cv::Point2f(0, static_cast<float>(n))};
+    const cv::Matx33d H(cv::getPerspectiveTransform(src.data(), c.data()));
+    double minSide = 1e9;
+    for (int k = 0; k < 4; ++k)
+        minSide = std::min(minSide, cv::norm(c[static_cast<std::size_t>(k)] -
+                                             c[static_cast<std::size_t>((k + 1) % 4)]));
+    // Samples per cell along each axis: about one per pixel of its central
+    // part (0.3..0.7 of the cell: blur across cell edges counts little), 2 to 4.
+    const int s = std::clamp(static_cast<int>(0.4 * minSide / n), 2, 4);
+    // Mean grey of cell (x, y) (may lie outside the marker); false when a
+    // sample is outside the image.
+    auto cellMean = [&](int x, int y, float& mean) {
+        float sum = 0;
+        for (int j = 0; j < s; ++j)
+            for (int i = 0; i < s; ++i) {
+                const double u = x + 0.3 + 0.4 * (i + 0.5) / s, v = y + 0.3 + 0.4 * (j + 0.5) / s;
+                const double w = H(2, 0) * u + H(2, 1) * v + H(2, 2);
+                const double px = (H(0, 0) * u + H(0, 1) * v + H(0, 2)) / w,
+                             py = (H(1, 0) * u + H(1, 1) * v + H(1, 2)) / w;
+                if (px < 0 || py < 0 || px > gray.cols - 1 || py > gray.rows - 1)
+                    return false;
+                sum += sampleClamped(gray, static_cast<float>(px), static_cast<float>(py));
+            }
+        mean = sum / static_cast<float>(s * s);
+        if (inverted)
+            mean = 255.0f - mean;
+        return true;
+    };
+    std::vector<Cell> cells;
+    cells.reserve(static_cast<std::size_t>(n * n));
+    const float half = 0.5f * static_cast<float>(n);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            Cell cell;
+            cell.border = x < border || y < border || x >= n - border || y >= n - border;
+            cell.white = !cell.border && code.at<uchar>(y - border, x - border) != 0;
+            cell.x = (static_cast<float>(x) + 0.5f - half) / half;
+            cell.y = (static_cast<float>(y) + 0.5f - half) / half;
+            if (!cellMean(x, y, cell.mean))
+                cellMean(std::clamp(x, 0, n - 1), std::clamp(y, 0, n - 1), cell.mean);
+            cells.push_back(cell);
+        }
+    // The quiet zone: the ring of cells just outside the black border (the
+    // parts inside the image).
+    std::vector<Cell> ring;
+    for (int y = -1; y <= n; ++y)
+        for (int x = -1; x <= n; ++x) {
+            Cell cell;
+            if ((x >= 0 && x < n && y >= 0 && y < n) || !cellMean(x, y, cell.mean))
+                continue;
+            cell.x = (static_cast<float>(x) + 0.5f - half) / half;
+            cell.y = (static_cast<float>(y) + 0.5f - half) / half;
+            ring.push_back(cell);
+        }
+    // The grid's inner vertices: where the four cells around one have the
+    // same colour it is as far from an edge between colours as an
+    // isolated cell's centre or farther, so blur hardly moves it; a pattern
+    // that is not made of uniform cells (a thin bright outline read as a
+    // block of white cells) fails there.
+    struct Vertex {
+        int i, j;
+        float x, y, mean;
+    };
+    std::vector<Vertex> vertices;
+    for (int j = 1; j < n; ++j)
+        for (int i = 1; i < n; ++i) {
+            const bool w = cells[static_cast<std::size_t>(j * n + i)].white;
+            if (cells[static_cast<std::size_t>((j - 1) * n + i - 1)].white != w ||
+                cells[static_cast<std::size_t>((j - 1) * n + i)].white != w ||
+                cells[static_cast<std::size_t>(j * n + i - 1)].white != w)
+                continue;
+            float sum = 0;
+            bool inside = true;
+            for (const double du : {-0.1, 0.1})
+                for (const double dv : {-0.1, 0.1}) {
+                    const double u = i + du, v = j + dv;
+                    const double ww = H(2, 0) * u + H(2, 1) * v + H(2, 2);
+                    const double px = (H(0, 0) * u + H(0, 1) * v + H(0, 2)) / ww,
+                                 py = (H(1, 0) * u + H(1, 1) * v + H(1, 2)) / ww;
+                    inside = inside && px >= 0 && py >= 0 && px <= gray.cols - 1 &&
+                             py <= gray.rows - 1;
+                    sum += sampleClamped(gray, static_cast<float>(px), static_cast<float>(py));
+                }
+            if (!inside)
+                continue;
+            float mean = sum / 4;
+            if (inverted)
+                mean = 255.0f - mean;
+            vertices.push_back({i, j, (static_cast<float>(i) - half) / half,
+                                (static_cast<float>(j) - half) / half, mean});
+        }
+    // Two rounds: the second fit leaves out the data cells the first one
+    // put on the wrong side (corrected bits), which would bias the levels.
+    cv::Vec4d p;
+    for (int round = 0; round < 2; ++round) {
+        if (!fitLevels(cells, p) || p[3] <= 1e-6) {
+            if (std::getenv("TE_MARGIN_DEBUG")) { // TEMP
+                std::fprintf(stderr, "fitfail id %d contrast %.1f corners", id, p[3]);
+                for (auto& q : c) std::fprintf(stderr, " (%.2f,%.2f)", q.x, q.y);
+                std::fprintf(stderr, "\n");
+                for (int y = 0; y < n; ++y) { for (int x = 0; x < n; ++x) std::fprintf(stderr, " %5.1f%c", cells[y*n+x].mean, cells[y*n+x].white?'w':'b'); std::fprintf(stderr, "\n"); }
+            }
+            return CodeMargin{}; // no white above black: not this code
+        }
+        // White is the brighter of the white cells' level and the quiet
+        // zone's (its median, less the gradient): a pattern whose "white"
+        // cells are dimmer than the paper around it (thin bright strokes on
+        // a dark symbol) reads less surely than a printed marker's.
+        double quiet = 0;
+        if (ring.size() >= 8) {
+            std::vector<double> q;
+            for (const Cell& r : ring)
+                q.push_back(r.mean - p[1] * r.x - p[2] * r.y - p[0]);
+            std::nth_element(q.begin(), q.begin() + static_cast<long>(q.size() / 2), q.end());
+            quiet = q[q.size() / 2];
+        }
+        const double h = 0.5 * std::max(p[3], quiet);
+        out = CodeMargin{};
+        out.contrast = static_cast<float>(p[3]);
+        out.quietContrast = static_cast<float>(quiet);
+        float dataMin = 1e9f, borderMin = 1e9f;
+        for (Cell& cell : cells) {
+            const double t = p[0] + p[1] * cell.x + p[2] * cell.y + h;
+            const float m = static_cast<float>((cell.white ? cell.mean - t : t - cell.mean) / h);
+            if (cell.border) {
+                borderMin = std::min(borderMin, m);
+            } else if (m < 0) {
+                ++out.hamming;
+                cell.used = false;
+            } else {
+                dataMin = std::min(dataMin, m);
+                cell.used = true;
+            }
+        }
+        float vertexMin = 1e9f;
+        for (const Vertex& v : vertices) {
+            // Not beside a corrected cell (its colour is not the code's).
+            if (!cells[static_cast<std::size_t>(v.j * n + v.i)].used ||
+                !cells[static_cast<std::size_t>((v.j - 1) * n + v.i - 1)].used ||
+                !cells[static_cast<std::size_t>((v.j - 1) * n + v.i)].used ||
+                !cells[static_cast<std::size_t>(v.j * n + v.i - 1)].used)
+                continue;
+            const bool w = cells[static_cast<std::size_t>(v.j * n + v.i)].white;
+            const double t = p[0] + p[1] * v.x + p[2] * v.y + h;
+            vertexMin = std::min(vertexMin, static_cast<float>((w ? v.mean - t : t - v.mean) / h));
+        }
+        out.dataMargin = dataMin > 1e8f ? 0 : dataMin;
+        out.borderMargin = borderMin;
+        out.vertexMargin = vertexMin > 1e8f ? 1 : vertexMin;
+        // At worst on the threshold: what is below is a border cell read
+        // wrong (OpenCV tolerates some), no less certain.
+        out.margin = std::max(
+            0.0f, std::min({out.dataMargin, out.borderMargin, out.vertexMargin}));
+    }
+    if (std::getenv("TE_MARGIN_DEBUG")) { // TEMP
+        std::fprintf(stderr, "margin id %d: %.3f vertex %.3f data %.3f border %.3f contrast %.1f quiet %.1f ham %d corners", id, out.margin, out.vertexMargin, out.dataMargin, out.borderMargin, out.contrast, out.quietContrast, out.hamming);
+        for (auto& q : c) std::fprintf(stderr, " (%.2f,%.2f)", q.x, q.y);
+        std::fprintf(stderr, "\n");
+        for (int y = 0; y < n; ++y) { for (int x = 0; x < n; ++x) std::fprintf(stderr, " %5.1f%c", cells[y*n+x].mean, cells[y*n+x].white?'w':'b'); std::fprintf(stderr, "\n"); }
+    }
+    return out;
+}
+
+} // namespace
+
+CodeMargin arucoCodeMargin(const cv::Mat& gray, const std::vector<cv::Point2f>& corners,
+                           const cv::aruco::Dictionary& dict, int id, int border,
+                           bool alsoInverted) {
+    CodeMargin q = margin(gray, corners, dict, id, border, false);
+    if (alsoInverted && q.margin < 0) {
+        const CodeMargin i = margin(gray, corners, dict, id, border, true);
+        if (i.margin > q.margin)
+            q = i;
+    }
+    return q;
+}
+
+double arucoMinDecisionMargin(const ArucoOptions& o) {
+    if (o.minDecisionMargin >= 0)
+        return o.minDecisionMargin;
+    return 0.0; // TODO: measured per dictionary
+}
+
+void describeArucoDecisionMargin(Binder& ar, ArucoOptions& a) {
+    ar.field("mindecisionmargin", &a.minDecisionMargin,
+             "Drop markers whose least certain cell (border or data) is closer to the "
+             "black/white threshold than this fraction of half the black-white contrast "
+             "(src/tracking/CodeMargin.hpp; 1: every cell as dark or bright as the marker's "
+             "levels); -1: per dictionary; 0 keeps all")
+        .range(-1, 1);
+}
+
+} // namespace te

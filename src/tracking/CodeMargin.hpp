@@ -1,0 +1,53 @@
+// CodeMargin: how surely an ArUco-style marker (black border of `border`
+// cells around bits x bits data cells) reads as the code it was decoded
+// as — the aruco backend's counterpart of AprilTag's decision margin. Every
+// cell's mean grey (its central quarter, so blur across cell edges counts
+// little) is compared with a model of the marker's black and white levels
+// fitted to all cells (one shared linear illumination gradient, a black and
+// a white offset): a cell's margin is its distance from the black/white
+// threshold on its code's side, over half the black-white contrast (1: as
+// dark or bright as the model says, 0: on the threshold, < 0: wrong side).
+// The marker's margin is the least certain cell's, border cells included (a
+// border must be uniformly dark); data cells on the wrong side are the bits
+// error correction fixed: counted in `hamming`, left out of the minimum.
+//
+//   const te::CodeMargin q = te::arucoCodeMargin(gray, corners, *dict, id, 1);
+//   if (q.margin < te::arucoMinDecisionMargin(options)) drop();
+#pragma once
+
+#include <array>
+#include <opencv2/aruco.hpp>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace te {
+
+class Binder;
+struct ArucoOptions;
+
+struct CodeMargin {
+    float margin = 0;       ///< least certain cell (data cells read right, and border), >= 0
+    float dataMargin = 0;   ///< least certain data cell read right
+    float borderMargin = 0; ///< least certain border cell (< 0: one is on the wrong side)
+    float vertexMargin = 0; ///< least certain grid vertex inside four cells of one colour
+    float contrast = 0;      ///< fitted white - black, grey levels
+    float quietContrast = 0; ///< the quiet zone around the marker - black
+    int hamming = 0;         ///< data cells on the wrong side (the bits corrected)
+};
+
+/// The margin of marker `id` of `dict` at `corners` (outer corners of the
+/// black border, the marker's top-left first, clockwise; OpenCV pixel
+/// convention) in `gray` (CV_8UC1); `alsoInverted`: or as a white-on-black
+/// marker, whichever reads surer.
+CodeMargin arucoCodeMargin(const cv::Mat& gray, const std::vector<cv::Point2f>& corners,
+                           const cv::aruco::Dictionary& dict, int id, int border,
+                           bool alsoInverted = false);
+
+/// tracker.aruco.mindecisionmargin, or the dictionary's default when it is -1.
+double arucoMinDecisionMargin(const ArucoOptions& options);
+
+/// Declares tracker.aruco.mindecisionmargin in the aruco group `ar`.
+void describeArucoDecisionMargin(Binder& ar, ArucoOptions& options);
+
+} // namespace te
