@@ -17,13 +17,13 @@
 // then how many of each the default threshold keeps (the goal: every true
 // marker, no false id).
 //
-//   bench_tracking_margin [--quick] [--data ../shared/data]
+//   bench_tracking_margin [--quick] [--data ../shared/data] [--worst N]
 #include "MarkerFree.hpp"
 #include "PhaseSweep.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <bench/TrackingCommon.hpp>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -57,6 +57,8 @@ std::optional<std::filesystem::path> dataDir(int argc, char** argv) {
         return std::filesystem::path(d);
     return std::nullopt;
 }
+
+std::size_t gWorst = 2; // --worst N: least certain true markers listed per set
 
 struct Sample {
     float margin;
@@ -165,7 +167,8 @@ void sceneTrue(const std::string& dict, const std::string& backend,
             if (!t)
                 p.falseDefault.push_back(s);
             else if (cornerError(d.corners, t->corners) <=
-                     cornerTolerance(dict, cv::norm(t->corners[0] - t->corners[2]) / std::sqrt(2.0)))
+                     cornerTolerance(dict,
+                                     cv::norm(t->corners[0] - t->corners[2]) / std::sqrt(2.0)))
                 p.truth.push_back(s);
             else
                 p.misplaced.push_back(s);
@@ -218,7 +221,7 @@ void print(const std::string& set, const Population& p, double threshold) {
     f.insert(f.end(), p.falseRaised.begin(), p.falseRaised.end());
     std::sort(t.begin(), t.end(), [](auto& a, auto& b) { return a.margin < b.margin; });
     std::sort(f.begin(), f.end(), [](auto& a, auto& b) { return a.margin > b.margin; });
-    for (std::size_t i = 0; i < std::min<std::size_t>(std::getenv("TE_MARGIN_LIST") ? 40 : 2, t.size()); ++i)
+    for (std::size_t i = 0; i < std::min<std::size_t>(gWorst, t.size()); ++i)
         std::printf("    least certain true: %.3f (%s)\n", t[i].margin, t[i].where.c_str());
     for (std::size_t i = 0; i < std::min<std::size_t>(3, f.size()); ++i)
         std::printf("    surest false:       %.3f (%s)\n", f[i].margin, f[i].where.c_str());
@@ -235,6 +238,7 @@ double defaultThreshold(const std::string& backend, const std::string& set) {
 
 int main(int argc, char** argv) {
     const bool quick = bench::hasFlag(argc, argv, "--quick");
+    gWorst = static_cast<std::size_t>(std::stoi(stringOption(argc, argv, "--worst", "2")));
     cv::setNumThreads(1);
     const auto data = dataDir(argc, argv);
     const auto free = markerfree::images(data);

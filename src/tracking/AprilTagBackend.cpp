@@ -42,7 +42,12 @@ int aprilTagMaxHamming(const AprilTagOptions& o) {
 double aprilTagMinDecisionMargin(const AprilTagOptions& o) {
     if (o.minDecisionMargin >= 0)
         return o.minDecisionMargin;
-    return 0; // TODO measured
+    // tag16h5 (minimum Hamming distance 5) reads false ids on noise even
+    // with 0 bits corrected, at margins up to 48; its true tags on the
+    // benchmark's sweeps have 150 and more (contrast 205). Measured by
+    // bench_tracking_margin (docs/tracking.md). The other families gave no
+    // false id at their default maxhamming: AprilTag's 0 (keep all).
+    return o.family == "tag16h5" ? 60.0 : 0.0;
 }
 
 AprilTagBackend::AprilTagBackend(const AprilTagOptions& options)
@@ -147,7 +152,8 @@ void describeAprilTag(Binder& tracker, TrackerOptions& o) {
         .range(-1, 3);
     ap.field("mindecisionmargin", &at.minDecisionMargin,
              "Drop detections whose decision margin (AprilTag's confidence: mean distance of "
-             "the bits from the threshold) is lower; -1: per family (FAMILYDEFAULTS); 0 keeps all")
+             "the bits from the threshold) is lower; -1: per family, 60 for tag16h5 "
+             "(docs/tracking.md), 0 (keep all) otherwise")
         .range(-1, 255)
         .unit("grey levels");
 

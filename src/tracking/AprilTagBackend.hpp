@@ -36,7 +36,7 @@ public:
 private:
     AprilTagOptions m_options;
     double m_minDecisionMargin = 0; // aprilTagMinDecisionMargin(m_options)
-    MarkerFamily m_familyHandle; // owns the family (shared, immutable)
+    MarkerFamily m_familyHandle;    // owns the family (shared, immutable)
     apriltag_family* m_family = nullptr;
     apriltag_detector* m_detector = nullptr;
 };

@@ -1,4 +1,5 @@
 #include "ArucoBackend.hpp"
+
 #include "CodeMargin.hpp"
 
 #include <algorithm>
@@ -420,22 +421,22 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
     // contour are within 0.003 px). Move them back to OpenCV's convention.
     const float shift =
         params->cornerRefinementMethod == cv::aruco::CORNER_REFINE_APRILTAG ? -0.5f : 0.0f;
-    const double minMargin = arucoMinDecisionMargin(m_options);
     for (std::size_t i = 0; i < m_ids.size(); ++i) {
         Detection d;
         d.id = m_ids[i];
         for (auto& p : m_corners[i])
             p += cv::Point2f(shift, shift);
         // How surely it reads as this id (CodeMargin.hpp): drops false ids.
-        const CodeMargin q = arucoCodeMargin(gray, m_corners[i], *m_dictionary, d.id,
-                                             std::max(1, m_options.borderBits),
-                                             m_options.detectInverted);
-        if (minMargin > 0 && q.margin < minMargin)
+        const CodeMargin q =
+            arucoCodeMargin(gray, m_corners[i], *m_dictionary, d.id,
+                            std::max(1, m_options.borderBits), m_options.detectInverted);
+        if (m_options.minDecisionMargin > 0 && q.margin < m_options.minDecisionMargin)
             continue;
         d.hamming = q.hamming;
         d.decisionMargin = q.margin;
         for (int k = 0; k < 4; ++k)
-            d.corners[static_cast<std::size_t>(k)] = m_corners[i][static_cast<std::size_t>(k)] + offset;
+            d.corners[static_cast<std::size_t>(k)] =
+                m_corners[i][static_cast<std::size_t>(k)] + offset;
         out.push_back(d);
     }
 }

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <opencv2/imgproc.hpp>
 #include <thirdeye/config/Binder.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
@@ -57,9 +55,10 @@ CodeMargin margin(const cv::Mat& gray, const std::vector<cv::Point2f>& c,
     const int bits = dict.markerSize, n = bits + 2 * border;
     const cv::Mat code = cv::aruco::Dictionary::getBitsFromByteList(dict.bytesList.row(id), bits);
     // Marker coordinates in cells (0..n) -> image.
-    const std::array<cv::Point2f, 4> src = {cv::Point2f(0, 0), cv::Point2f(static_cast<float>(n), 0),
-                                            cv::Point2f(static_cast<float>(n), static_cast<float>(n)),
-                                            cv::Point2f(0, static_cast<float>(n))};
+    const std::array<cv::Point2f, 4> src = {
+        cv::Point2f(0, 0), cv::Point2f(static_cast<float>(n), 0),
+        cv::Point2f(static_cast<float>(n), static_cast<float>(n)),
+        cv::Point2f(0, static_cast<float>(n))};
     const cv::Matx33d H(cv::getPerspectiveTransform(src.data(), c.data()));
     double minSide = 1e9;
     for (int k = 0; k < 4; ++k)
@@ -138,8 +137,8 @@ CodeMargin margin(const cv::Mat& gray, const std::vector<cv::Point2f>& c,
                     const double ww = H(2, 0) * u + H(2, 1) * v + H(2, 2);
                     const double px = (H(0, 0) * u + H(0, 1) * v + H(0, 2)) / ww,
                                  py = (H(1, 0) * u + H(1, 1) * v + H(1, 2)) / ww;
-                    inside = inside && px >= 0 && py >= 0 && px <= gray.cols - 1 &&
-                             py <= gray.rows - 1;
+                    inside =
+                        inside && px >= 0 && py >= 0 && px <= gray.cols - 1 && py <= gray.rows - 1;
                     sum += sampleClamped(gray, static_cast<float>(px), static_cast<float>(py));
                 }
             if (!inside)
@@ -155,12 +154,6 @@ CodeMargin margin(const cv::Mat& gray, const std::vector<cv::Point2f>& c,
     cv::Vec4d p;
     for (int round = 0; round < 2; ++round) {
         if (!fitLevels(cells, p) || p[3] <= 1e-6) {
-            if (std::getenv("TE_MARGIN_DEBUG")) { // TEMP
-                std::fprintf(stderr, "fitfail id %d contrast %.1f corners", id, p[3]);
-                for (auto& q : c) std::fprintf(stderr, " (%.2f,%.2f)", q.x, q.y);
-                std::fprintf(stderr, "\n");
-                for (int y = 0; y < n; ++y) { for (int x = 0; x < n; ++x) std::fprintf(stderr, " %5.1f%c", cells[y*n+x].mean, cells[y*n+x].white?'w':'b'); std::fprintf(stderr, "\n"); }
-            }
             return CodeMargin{}; // no white above black: not this code
         }
         // White is the brighter of the white cells' level and the quiet
@@ -210,14 +203,7 @@ CodeMargin margin(const cv::Mat& gray, const std::vector<cv::Point2f>& c,
         out.vertexMargin = vertexMin > 1e8f ? 1 : vertexMin;
         // At worst on the threshold: what is below is a border cell read
         // wrong (OpenCV tolerates some), no less certain.
-        out.margin = std::max(
-            0.0f, std::min({out.dataMargin, out.borderMargin, out.vertexMargin}));
-    }
-    if (std::getenv("TE_MARGIN_DEBUG")) { // TEMP
-        std::fprintf(stderr, "margin id %d: %.3f vertex %.3f data %.3f border %.3f contrast %.1f quiet %.1f ham %d corners", id, out.margin, out.vertexMargin, out.dataMargin, out.borderMargin, out.contrast, out.quietContrast, out.hamming);
-        for (auto& q : c) std::fprintf(stderr, " (%.2f,%.2f)", q.x, q.y);
-        std::fprintf(stderr, "\n");
-        for (int y = 0; y < n; ++y) { for (int x = 0; x < n; ++x) std::fprintf(stderr, " %5.1f%c", cells[y*n+x].mean, cells[y*n+x].white?'w':'b'); std::fprintf(stderr, "\n"); }
+        out.margin = std::max(0.0f, std::min({out.dataMargin, out.borderMargin, out.vertexMargin}));
     }
     return out;
 }
@@ -236,19 +222,13 @@ CodeMargin arucoCodeMargin(const cv::Mat& gray, const std::vector<cv::Point2f>& 
     return q;
 }
 
-double arucoMinDecisionMargin(const ArucoOptions& o) {
-    if (o.minDecisionMargin >= 0)
-        return o.minDecisionMargin;
-    return 0.0; // TODO: measured per dictionary
-}
-
 void describeArucoDecisionMargin(Binder& ar, ArucoOptions& a) {
     ar.field("mindecisionmargin", &a.minDecisionMargin,
-             "Drop markers whose least certain cell (border or data) is closer to the "
-             "black/white threshold than this fraction of half the black-white contrast "
-             "(src/tracking/CodeMargin.hpp; 1: every cell as dark or bright as the marker's "
-             "levels); -1: per dictionary; 0 keeps all")
-        .range(-1, 1);
+             "Drop markers whose least certain cell or grid vertex is closer to the black/white "
+             "threshold than this fraction of half the black-white contrast (1: every cell as "
+             "dark or bright as the marker's levels; 0 keeps all; the default is chosen from "
+             "bench_tracking_margin, docs/tracking.md)")
+        .range(0, 1);
 }
 
 } // namespace te

@@ -12,7 +12,7 @@
 // error correction fixed: counted in `hamming`, left out of the minimum.
 //
 //   const te::CodeMargin q = te::arucoCodeMargin(gray, corners, *dict, id, 1);
-//   if (q.margin < te::arucoMinDecisionMargin(options)) drop();
+//   if (q.margin < options.minDecisionMargin) drop();
 #pragma once
 
 #include <array>
@@ -27,10 +27,10 @@ class Binder;
 struct ArucoOptions;
 
 struct CodeMargin {
-    float margin = 0;       ///< least certain cell (data cells read right, and border), >= 0
-    float dataMargin = 0;   ///< least certain data cell read right
-    float borderMargin = 0; ///< least certain border cell (< 0: one is on the wrong side)
-    float vertexMargin = 0; ///< least certain grid vertex inside four cells of one colour
+    float margin = 0;        ///< least certain cell (data cells read right, and border), >= 0
+    float dataMargin = 0;    ///< least certain data cell read right
+    float borderMargin = 0;  ///< least certain border cell (< 0: one is on the wrong side)
+    float vertexMargin = 0;  ///< least certain grid vertex inside four cells of one colour
     float contrast = 0;      ///< fitted white - black, grey levels
     float quietContrast = 0; ///< the quiet zone around the marker - black
     int hamming = 0;         ///< data cells on the wrong side (the bits corrected)
@@ -43,9 +43,6 @@ struct CodeMargin {
 CodeMargin arucoCodeMargin(const cv::Mat& gray, const std::vector<cv::Point2f>& corners,
                            const cv::aruco::Dictionary& dict, int id, int border,
                            bool alsoInverted = false);
-
-/// tracker.aruco.mindecisionmargin, or the dictionary's default when it is -1.
-double arucoMinDecisionMargin(const ArucoOptions& options);
 
 /// Declares tracker.aruco.mindecisionmargin in the aruco group `ar`.
 void describeArucoDecisionMargin(Binder& ar, ArucoOptions& options);

@@ -33,8 +33,8 @@ struct Detection {
     std::array<cv::Point2f, 4> corners{};
     /// Bits corrected when decoding; -1 when the backend does not say.
     int hamming = -1;
-    /// AprilTag's decision margin (mean distance of the data bits from the
-    /// threshold, grey levels; higher is surer); -1 when the backend has none.
+    /// How surely the code read, higher is surer (MarkerInfo::decisionMargin:
+    /// apriltag in grey levels, aruco 0..1); -1 when the backend has none.
     float decisionMargin = -1;
 };
 

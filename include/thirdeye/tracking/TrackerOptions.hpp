@@ -78,10 +78,11 @@ struct ArucoOptions {
     /// DICT_APRILTAG_16h5 and _25h9 (too few bits between codes: corrected
     /// reads there are mostly false ids), OpenCV's 0.6 otherwise.
     double errorCorrectionRate = -1;
-    /// Markers whose least certain cell is nearer the black/white threshold
-    /// than this fraction of half the contrast are dropped (CodeMargin.hpp);
-    /// -1: per dictionary (arucoMinDecisionMargin), 0: none.
-    double minDecisionMargin = -1;
+    /// Markers whose least certain cell (or grid vertex) is nearer the
+    /// black/white threshold than this fraction of half the contrast are
+    /// dropped (src/tracking/CodeMargin.hpp); 0: none. 0.25: measured by
+    /// bench_tracking_margin, true markers >= 0.49, false ids <= 0.15.
+    double minDecisionMargin = 0.25;
     bool detectInverted = false; ///< also white-on-black markers
     /// ArUco3: the candidates detectMarkers rejects are read again at full
     /// resolution from edge-refined corners (ArucoBackend.cpp says why).

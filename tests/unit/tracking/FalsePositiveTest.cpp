@@ -12,8 +12,8 @@
 #include <gtest/gtest.h>
 #include <iostream>
 #include <opencv2/aruco.hpp>
-#include <thirdeye/core/Error.hpp>
 #include <thirdeye/config/Binder.hpp>
+#include <thirdeye/core/Error.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
 #include <thirdeye/tracking/DetectorRegistry.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
@@ -92,8 +92,9 @@ std::vector<Detection> arucoFinds(const cv::Mat& img, const std::string& dict,
     if (!minMargin.empty())
         o.push_back("tracker.aruco.mindecisionmargin=" + minMargin);
     std::vector<Detection> out;
-    findDetectorBackend("aruco").create(optionsFrom<TrackerOptions>(o))->detect(img, 0, {0, 0},
-                                                                                out);
+    findDetectorBackend("aruco")
+        .create(optionsFrom<TrackerOptions>(o))
+        ->detect(img, 0, {0, 0}, out);
     return out;
 }
 
@@ -105,9 +106,10 @@ TEST(DecisionMargin, CleanMarkerIsSureAGreyCellIsNot) {
         EXPECT_EQ(clean[0].id, 7);
         EXPECT_GT(clean[0].decisionMargin, 0.9f) << dict;
         EXPECT_EQ(clean[0].hamming, 0) << dict;
-        // The cell's own colour moved 90 % of the way to the other one.
+        // The cell's grey moved to just on its side of the threshold
+        // (margin about 0.1: still read right).
         const bool white = p.img.at<uchar>(p.cell.y + 8, p.cell.x + 8) > 128;
-        p.img(p.cell).setTo(cv::Scalar(white ? 255 - 0.45 * 255 : 0.45 * 255));
+        p.img(p.cell).setTo(cv::Scalar(white ? 140 : 115));
         auto kept = arucoFinds(p.img, dict, "0");
         ASSERT_EQ(kept.size(), 1u) << dict << ": with the minimum off";
         EXPECT_EQ(kept[0].id, 7);
@@ -130,7 +132,7 @@ TEST(DecisionMargin, CleanMarkerIsSureAGreyCellIsNot) {
 
 TEST(DecisionMargin, BorderCellNearTheThresholdLowersTheMargin) {
     Painted p = drawn("DICT_6X6_250", 7);
-    p.img(cv::Rect(80 + 16 * 3, 70, 16, 16)).setTo(cv::Scalar(0.45 * 255));
+    p.img(cv::Rect(80 + 16 * 3, 70, 16, 16)).setTo(cv::Scalar(115));
     auto kept = arucoFinds(p.img, "DICT_6X6_250", "0");
     ASSERT_EQ(kept.size(), 1u);
     EXPECT_LT(kept[0].decisionMargin, 0.2f);
@@ -147,14 +149,14 @@ std::string optionsError(const std::vector<std::string>& o) {
 
 TEST(DecisionMargin, BadValuesAreRejectedNamingTheKey) {
     using ::testing::HasSubstr;
-    for (const char* v : {"1.5", "-2", "high"}) {
+    for (const char* v : {"1.5", "-0.1", "high"}) {
         const std::string e = optionsError({std::string("tracker.aruco.mindecisionmargin=") + v});
         EXPECT_THAT(e, HasSubstr("tracker.aruco.mindecisionmargin")) << v;
     }
-    EXPECT_THAT(optionsError({"tracker.aruco.mindecisionmargin=1.5"}), HasSubstr("-1 to 1"));
+    EXPECT_THAT(optionsError({"tracker.aruco.mindecisionmargin=1.5"}), HasSubstr("must be between 0 and 1"));
     EXPECT_THAT(optionsError({"tracker.apriltag.mindecisionmargin=-3"}),
                 HasSubstr("tracker.apriltag.mindecisionmargin"));
-    EXPECT_THAT(optionsError({"tracker.apriltag.mindecisionmargin=-3"}), HasSubstr("-1 to 255"));
+    EXPECT_THAT(optionsError({"tracker.apriltag.mindecisionmargin=-3"}), HasSubstr("must be between -1 and 255"));
 }
 
 } // namespace
