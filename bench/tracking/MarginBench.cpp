@@ -231,7 +231,7 @@ double defaultThreshold(const std::string& backend, const std::string& set) {
     const auto o = backend == "aruco"
                        ? optionsFrom<TrackerOptions>({"tracker.aruco.dictionary=" + set})
                        : optionsFrom<TrackerOptions>({"tracker.apriltag.family=" + set});
-    return backend == "aruco" ? o.aruco.minDecisionMargin : o.apriltag.minDecisionMargin;
+    return backend == "aruco" ? o.aruco.minDecisionMargin : aprilTagMinDecisionMargin(o.apriltag);
 }
 
 } // namespace

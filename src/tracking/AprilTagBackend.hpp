@@ -16,9 +16,6 @@ namespace te {
 /// The bit errors corrected for `options` (maxHamming, or the family's safe
 /// default when it is -1).
 int aprilTagMaxHamming(const AprilTagOptions& options);
-/// The smallest decision margin kept for `options` (minDecisionMargin, or
-/// the family's default when it is -1).
-double aprilTagMinDecisionMargin(const AprilTagOptions& options);
 
 class AprilTagBackend final : public MarkerDetector {
 public:

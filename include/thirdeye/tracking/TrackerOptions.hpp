@@ -184,5 +184,8 @@ CameraModel trackerCamera(const TrackerOptions& options);
 
 /// Every AprilTag family name the apriltag backend accepts.
 const std::vector<std::string>& aprilTagFamilyNames();
+/// The smallest decision margin the apriltag backend keeps for `options`
+/// (minDecisionMargin, or the family's default when it is -1).
+double aprilTagMinDecisionMargin(const AprilTagOptions& options);
 
 } // namespace te
