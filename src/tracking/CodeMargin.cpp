@@ -44,7 +44,7 @@ bool fitLevels(const std::vector<Cell>& cells, cv::Vec4d& p) {
     }
     if (whites == 0 || blacks < 3)
         return false;
-    return cv::solve(A, r, p, cv::DECOMP_SVD);
+    return cv::solve(A, r, p, cv::DECOMP_LU);
 }
 
 CodeMargin margin(const cv::Mat& gray, const std::vector<cv::Point2f>& c,
@@ -60,20 +60,17 @@ CodeMargin margin(const cv::Mat& gray, const std::vector<cv::Point2f>& c,
         cv::Point2f(static_cast<float>(n), static_cast<float>(n)),
         cv::Point2f(0, static_cast<float>(n))};
     const cv::Matx33d H(cv::getPerspectiveTransform(src.data(), c.data()));
-    double minSide = 1e9;
-    for (int k = 0; k < 4; ++k)
-        minSide = std::min(minSide, cv::norm(c[static_cast<std::size_t>(k)] -
-                                             c[static_cast<std::size_t>((k + 1) % 4)]));
-    // Samples per cell along each axis: about one per pixel of its central
-    // part (0.3..0.7 of the cell: blur across cell edges counts little), 2 to 4.
-    const int s = std::clamp(static_cast<int>(0.4 * minSide / n), 2, 4);
+    // 2x2 samples per cell, at 0.4 and 0.6 of it: its centre, where blur
+    // across cell edges counts least (more samples cost time and changed
+    // nothing measurable on bench_tracking_margin).
+    constexpr int s = 2;
     // Mean grey of cell (x, y) (may lie outside the marker); false when a
     // sample is outside the image.
     auto cellMean = [&](int x, int y, float& mean) {
         float sum = 0;
         for (int j = 0; j < s; ++j)
             for (int i = 0; i < s; ++i) {
-                const double u = x + 0.3 + 0.4 * (i + 0.5) / s, v = y + 0.3 + 0.4 * (j + 0.5) / s;
+                const double u = x + 0.4 + 0.2 * i, v = y + 0.4 + 0.2 * j;
                 const double w = H(2, 0) * u + H(2, 1) * v + H(2, 2);
                 const double px = (H(0, 0) * u + H(0, 1) * v + H(0, 2)) / w,
                              py = (H(1, 0) * u + H(1, 1) * v + H(1, 2)) / w;
