@@ -427,11 +427,35 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
         for (auto& p : m_corners[i])
             p += cv::Point2f(shift, shift);
         // How surely it reads as this id (CodeMargin.hpp): drops false ids.
-        const CodeMargin q =
-            arucoCodeMargin(gray, m_corners[i], *m_dictionary, d.id,
-                            std::max(1, m_options.borderBits), m_options.detectInverted);
-        if (m_options.minDecisionMargin > 0 && q.margin < m_options.minDecisionMargin)
-            continue;
+        const int border = std::max(1, m_options.borderBits);
+        CodeMargin q = arucoCodeMargin(gray, m_corners[i], *m_dictionary, d.id, border,
+                                       m_options.detectInverted);
+        if (m_options.minDecisionMargin > 0 && q.margin < m_options.minDecisionMargin) {
+            // Perhaps the outline of the marker's paper (a narrow quiet
+            // zone) read as the marker: try where its black border would
+            // be, as the second look does; keep those corners if it reads.
+            std::vector<cv::Point2f> inner = m_corners[i];
+            const cv::Point2f centre = (inner[0] + inner[1] + inner[2] + inner[3]) * 0.25f;
+            double edge = 1e9;
+            for (int k = 0; k < 4; ++k) {
+                inner[k] = centre + (inner[k] - centre) * 0.8f;
+                edge = std::min(edge, cv::norm(m_corners[i][k] - m_corners[i][(k + 1) % 4]) * 0.8);
+            }
+            const int cells = m_dictionary->markerSize + 2 * border;
+            std::vector<cv::Point2f> refined = inner;
+            refineByEdges(gray, refined, std::clamp(0.6 * edge / cells, 1.5, 10.0), &m_camera,
+                          m_edgePoints);
+            q = arucoCodeMargin(gray, refined, *m_dictionary, d.id, border,
+                                m_options.detectInverted);
+            if (q.margin < m_options.minDecisionMargin) {
+                refined = inner; // the edges may not refine on small markers
+                q = arucoCodeMargin(gray, refined, *m_dictionary, d.id, border,
+                                    m_options.detectInverted);
+            }
+            if (q.margin < m_options.minDecisionMargin)
+                continue;
+            m_corners[i] = refined;
+        }
         d.hamming = q.hamming;
         d.decisionMargin = q.margin;
         for (int k = 0; k < 4; ++k)
