@@ -3,8 +3,10 @@
 // photo with its six markers painted over (its desk, box and stone; with
 // DICT_4X4_50 OpenCV's default detector reads a false id 17 there), the
 // ChArUco photo with its markers painted over (a chessboard, a hand), and
-// generated noise and textures. The rate with error correction raised is
-// printed, not asserted.
+// generated noise and textures (bench/tracking/MarkerFree.hpp). The
+// decision-margin defaults (docs/tracking.md) drop what decodes there; the
+// rate with error correction raised is printed, not asserted. Also the
+// aruco backend's margin itself (src/tracking/CodeMargin.hpp) and its key.
 #include "MarkerFree.hpp"
 
 #include <SharedData.hpp>
@@ -153,10 +155,12 @@ TEST(DecisionMargin, BadValuesAreRejectedNamingTheKey) {
         const std::string e = optionsError({std::string("tracker.aruco.mindecisionmargin=") + v});
         EXPECT_THAT(e, HasSubstr("tracker.aruco.mindecisionmargin")) << v;
     }
-    EXPECT_THAT(optionsError({"tracker.aruco.mindecisionmargin=1.5"}), HasSubstr("must be between 0 and 1"));
+    EXPECT_THAT(optionsError({"tracker.aruco.mindecisionmargin=1.5"}),
+                HasSubstr("must be between 0 and 1"));
     EXPECT_THAT(optionsError({"tracker.apriltag.mindecisionmargin=-3"}),
                 HasSubstr("tracker.apriltag.mindecisionmargin"));
-    EXPECT_THAT(optionsError({"tracker.apriltag.mindecisionmargin=-3"}), HasSubstr("must be between -1 and 255"));
+    EXPECT_THAT(optionsError({"tracker.apriltag.mindecisionmargin=-3"}),
+                HasSubstr("must be between -1 and 255"));
 }
 
 } // namespace
