@@ -32,7 +32,8 @@ public:
 
 private:
     AprilTagOptions m_options;
-    MarkerFamily m_familyHandle; // owns the family (shared, immutable)
+    double m_minDecisionMargin = 0; // aprilTagMinDecisionMargin(m_options)
+    MarkerFamily m_familyHandle;    // owns the family (shared, immutable)
     apriltag_family* m_family = nullptr;
     apriltag_detector* m_detector = nullptr;
 };

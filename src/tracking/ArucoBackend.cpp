@@ -1,5 +1,7 @@
 #include "ArucoBackend.hpp"
 
+#include "CodeMargin.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -422,9 +424,43 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
     for (std::size_t i = 0; i < m_ids.size(); ++i) {
         Detection d;
         d.id = m_ids[i];
+        for (auto& p : m_corners[i])
+            p += cv::Point2f(shift, shift);
+        // How surely it reads as this id (CodeMargin.hpp): drops false ids.
+        const int border = std::max(1, m_options.borderBits);
+        CodeMargin q = arucoCodeMargin(gray, m_corners[i], *m_dictionary, d.id, border,
+                                       m_options.detectInverted);
+        if (m_options.minDecisionMargin > 0 && q.margin < m_options.minDecisionMargin) {
+            // Perhaps the outline of the marker's paper (a narrow quiet
+            // zone) read as the marker: try where its black border would
+            // be, as the second look does; keep those corners if it reads.
+            std::vector<cv::Point2f> inner = m_corners[i];
+            const cv::Point2f centre = (inner[0] + inner[1] + inner[2] + inner[3]) * 0.25f;
+            double edge = 1e9;
+            for (int k = 0; k < 4; ++k) {
+                inner[k] = centre + (inner[k] - centre) * 0.8f;
+                edge = std::min(edge, cv::norm(m_corners[i][k] - m_corners[i][(k + 1) % 4]) * 0.8);
+            }
+            const int cells = m_dictionary->markerSize + 2 * border;
+            std::vector<cv::Point2f> refined = inner;
+            refineByEdges(gray, refined, std::clamp(0.6 * edge / cells, 1.5, 10.0), &m_camera,
+                          m_edgePoints);
+            q = arucoCodeMargin(gray, refined, *m_dictionary, d.id, border,
+                                m_options.detectInverted);
+            if (q.margin < m_options.minDecisionMargin) {
+                refined = inner; // the edges may not refine on small markers
+                q = arucoCodeMargin(gray, refined, *m_dictionary, d.id, border,
+                                    m_options.detectInverted);
+            }
+            if (q.margin < m_options.minDecisionMargin)
+                continue;
+            m_corners[i] = refined;
+        }
+        d.hamming = q.hamming;
+        d.decisionMargin = q.margin;
         for (int k = 0; k < 4; ++k)
             d.corners[static_cast<std::size_t>(k)] =
-                m_corners[i][static_cast<std::size_t>(k)] + offset + cv::Point2f(shift, shift);
+                m_corners[i][static_cast<std::size_t>(k)] + offset;
         out.push_back(d);
     }
 }
@@ -557,6 +593,7 @@ void describeAruco(Binder& tracker, TrackerOptions& o) {
              "Share of the dictionary's error-correction capability used; -1: 0 for "
              "DICT_APRILTAG_16h5 and DICT_APRILTAG_25h9, 0.6 (OpenCV's) otherwise")
         .range(-1, 1);
+    describeArucoDecisionMargin(ar, a);
     ar.field("detectinverted", &a.detectInverted, "Also find inverted (white on black) markers");
     ar.field("secondlook", &a.secondLook,
              "ArUco3: read the candidates OpenCV rejects again at full resolution (markers "
