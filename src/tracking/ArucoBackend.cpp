@@ -203,6 +203,32 @@ cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& o) {
     return p;
 }
 
+void aruco3Scale(cv::aruco::DetectorParameters& p, double minSide, double maxDim, int tauC) {
+    // ArUco3 searches an image scaled by tau_c / (tau_c + tau_i * max(w, h))
+    // (Romero-Ramirez et al. 2018, eq. 2); the smallest wanted side L is
+    // tc = min(tauC, L) px there.
+    const double tc = std::clamp(minSide, 4.0, static_cast<double>(tauC));
+    // But OpenCV 4.6 also drops every contour of fewer than 4 tau_c points
+    // in that image, and a tc px square's contour has 4 (tc - 1) points, at
+    // 45 degrees about 4 (0.71 tc - 1): at tau_c = tc it lost every marker
+    // of the promised side (48 px at 1080p: 92 points against 96) and
+    // turned ones up to about 1.4x it. So tau_c is set to the side of the
+    // smallest marker's contour turned 45 degrees, less 2 px for the
+    // threshold and blur, and tau_i so that the scale stays tc / L
+    // (measured on 1216 markers of 48 px at 1080p, tc = 24: tau_c 16 still
+    // found every one, tau_c 18 lost 192). A lower tau_c also makes OpenCV
+    // decode in a coarser pyramid level (the one where the side is still
+    // >= tau_c); the second look reads the candidates that fail there.
+    const int gate = std::max(2, static_cast<int>(tc * std::sqrt(0.5)) - 2);
+    p.minSideLengthCanonicalImg = gate;
+    p.minMarkerLengthRatioOriginalImg =
+        static_cast<float>(std::clamp(gate * (minSide / tc - 1) / maxDim, 0.0, 0.9));
+    // OpenCV's 3 px from the image border, checked in the downscaled image,
+    // also drops markers whose corner the border just clips (their contour
+    // follows the border there) that a full-resolution search keeps.
+    p.minDistanceToBorder = tc < minSide ? 0 : 3;
+}
+
 ArucoBackend::ArucoBackend(const ArucoOptions& options)
     : m_options(options), m_dictionary(arucoDictionary(options.dictionary)),
       m_params(arucoParameters(options)) {
@@ -380,24 +406,12 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
                           std::vector<Detection>& out) {
     cv::Ptr<cv::aruco::DetectorParameters> params = m_params;
     const double maxDim = std::max(gray.cols, gray.rows);
-    if (m_options.fast && m_options.minMarkerLengthRatio < 0) {
-        // ArUco3 finds markers down to tau_c + tau_i * max(w, h) pixels
-        // (Romero-Ramirez et al. 2018, eq. 2). For the smallest wanted side
-        // L = minMarkerSize * max(w, h): tau_c = min(option, L) and
-        // tau_i = (L - tau_c) / max(w, h).
-        const double L = m_options.minMarkerSize * maxDim;
-        const double tc = std::clamp(L, 4.0, static_cast<double>(m_options.minSideLengthCanonical));
-        m_params->minSideLengthCanonicalImg = static_cast<int>(tc);
-        m_params->minMarkerLengthRatioOriginalImg =
-            static_cast<float>(std::clamp((L - tc) / maxDim, 0.0, 0.9));
-    }
+    if (m_options.fast && m_options.minMarkerLengthRatio < 0)
+        aruco3Scale(*m_params, m_options.minMarkerSize * maxDim, maxDim,
+                    m_options.minSideLengthCanonical);
     if (minSidePx > 0) {
         // The fast path's hint, the same way, inside the region.
-        const double tc =
-            std::clamp(minSidePx, 4.0, static_cast<double>(m_options.minSideLengthCanonical));
-        m_roiParams->minSideLengthCanonicalImg = static_cast<int>(tc);
-        m_roiParams->minMarkerLengthRatioOriginalImg =
-            static_cast<float>(std::clamp((minSidePx - tc) / maxDim, 0.0, 0.9));
+        aruco3Scale(*m_roiParams, minSidePx, maxDim, m_options.minSideLengthCanonical);
         params = m_roiParams;
     }
     m_corners.clear();

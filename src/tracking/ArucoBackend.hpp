@@ -37,6 +37,11 @@ double arucoErrorCorrectionRate(const ArucoOptions& options);
 /// The DetectorParameters that `options` describe (also used by the bench).
 cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& options);
 
+/// Sets ArUco3's minSideLengthCanonicalImg and minMarkerLengthRatioOriginalImg
+/// so that markers of `minSide` px and more are found in an image whose
+/// larger side is `maxDim`, the smallest searched at min(tauC, minSide) px.
+void aruco3Scale(cv::aruco::DetectorParameters& params, double minSide, double maxDim, int tauC);
+
 class ArucoBackend final : public MarkerDetector {
 public:
     explicit ArucoBackend(const ArucoOptions& options);
