@@ -67,13 +67,18 @@ struct Tally {
     int markers = 0, teMissed = 0, cvMissed = 0, cvOnly = 0, wrong = 0;
 };
 
-Tally sweepOnce(const std::string& dict, double side, sweep::Arrangement arr, sweep::Condition cond,
-                const std::vector<double>& angles) {
-    auto det = arucoDetector(dict);
-    sweep::Layout l{dict, side, arr, {1920, 1080}};
+std::vector<cv::Point2d> diagonalOffsets() {
     std::vector<cv::Point2d> offsets;
     for (int i = 0; i < 8; ++i)
         offsets.emplace_back(i / 8.0, ((i * 3) % 8) / 8.0);
+    return offsets;
+}
+
+Tally sweepOnce(const std::string& dict, double side, sweep::Arrangement arr, sweep::Condition cond,
+                const std::vector<double>& angles,
+                const std::vector<cv::Point2d>& offsets = diagonalOffsets()) {
+    auto det = arucoDetector(dict);
+    sweep::Layout l{dict, side, arr, {1920, 1080}};
     Tally t;
     unsigned seed = 1;
     for (const auto& batch : sweep::placements(l, offsets, angles)) {
@@ -120,6 +125,77 @@ TEST(PhaseSweep, SampledSweepHasNoMarkerOnlyOpenCvFinds) {
                 EXPECT_EQ(t.cvOnly, 0);
                 EXPECT_EQ(t.wrong, 0) << dict << " " << side;
             }
+}
+
+// The smallest side the defaults promise (tracker.aruco.minmarkersize 0.025:
+// 48 px at 1080p) and just above it. OpenCV 4.6 drops ArUco3 contours of
+// fewer than 4 tau_c points in the downscaled image, and the promised side's
+// contour is shorter than that (92 points against 96 at 48 px, fewer turned):
+// before the gate was lowered every 48 px marker and the 56 px ones turned
+// 20-70 degrees were lost (3332 of these 5568 markers). Offsets other than
+// the benchmark's: 8x8 half-phase ones axis-aligned, 8 per angle turned.
+std::vector<cv::Point2d> halfPhaseGrid() {
+    std::vector<cv::Point2d> grid;
+    for (int j = 0; j < 8; ++j)
+        for (int i = 0; i < 8; ++i)
+            grid.emplace_back((i + 0.5) / 8.0, (j + 0.5) / 8.0);
+    return grid;
+}
+
+std::vector<cv::Point2d> halfPhaseTurned() {
+    std::vector<cv::Point2d> turned;
+    for (int i = 0; i < 8; ++i)
+        turned.emplace_back((i + 0.5) / 8.0, ((i * 5 + 2) % 8 + 0.5) / 8.0);
+    return turned;
+}
+
+std::vector<double> everyFiveDegrees() {
+    std::vector<double> angles;
+    for (int a = 5; a <= 90; a += 5)
+        angles.push_back(a);
+    return angles;
+}
+
+TEST(PhaseSweep, SmallestPromisedSideHasNoMarkerOnlyOpenCvFinds) {
+    int markers = 0, cvOnly = 0;
+    auto run = [&](const char* dict, double side, sweep::Arrangement arr, sweep::Condition cond,
+                   const std::vector<double>& angles, const std::vector<cv::Point2d>& offsets) {
+        const Tally t = sweepOnce(dict, side, arr, cond, angles, offsets);
+        markers += t.markers;
+        cvOnly += t.cvOnly;
+        EXPECT_EQ(t.wrong, 0) << dict << " " << side << " " << sweep::name(cond);
+    };
+    for (const char* dict : {"DICT_4X4_50", "DICT_7X7_1000", "DICT_APRILTAG_36h11"})
+        for (double side : {48.0, 56.0})
+            for (auto cond : {sweep::Condition::Clean, sweep::Condition::Blur1,
+                              sweep::Condition::Noise4, sweep::Condition::Jpeg75}) {
+                run(dict, side, sweep::Arrangement::Spaced, cond, {0.0}, halfPhaseGrid());
+                run(dict, side, sweep::Arrangement::Spaced, cond, everyFiveDegrees(),
+                    halfPhaseTurned());
+            }
+    // Clipped by the image border (OpenCV's 3 px border margin, checked in
+    // the downscaled image, dropped some).
+    for (double side : {48.0, 56.0})
+        run("DICT_4X4_50", side, sweep::Arrangement::Border, sweep::Condition::Clean,
+            everyFiveDegrees(), halfPhaseTurned());
+    EXPECT_EQ(markers, 5280);
+    EXPECT_EQ(cvOnly, 0) << "of " << markers << " markers";
+}
+
+// Open: markers a side / 6 apart, turned so that the gap between two black
+// borders is a pixel or two (or they overlap): in ArUco3's downscaled image
+// the gap closes, the merged contour is no quadrilateral and both are lost,
+// where OpenCV's full-resolution search separates them (measured: 9 of 288
+// here; windows 3 and 7 do not help at 48 px, only a full-resolution look,
+// which costs 13 ms per frame on the textured speed-bench scene when every
+// merged blob is searched; docs/tracking.md).
+TEST(PhaseSweep, DISABLED_SmallestPromisedSideAdjacent) {
+    int cvOnly = 0;
+    for (double side : {48.0, 56.0})
+        cvOnly += sweepOnce("DICT_4X4_50", side, sweep::Arrangement::Adjacent,
+                            sweep::Condition::Clean, everyFiveDegrees(), halfPhaseTurned())
+                      .cvOnly;
+    EXPECT_EQ(cvOnly, 0);
 }
 
 // White paper cut 1/8 of the side around the marker, on a darker table:
