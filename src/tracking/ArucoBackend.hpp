@@ -39,7 +39,8 @@ cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& optio
 
 /// Sets ArUco3's minSideLengthCanonicalImg and minMarkerLengthRatioOriginalImg
 /// so that markers of `minSide` px and more are found in an image whose
-/// larger side is `maxDim`, the smallest searched at min(tauC, minSide) px.
+/// larger side is `maxDim`, the smallest searched at min(tauC, minSide) px;
+/// also its minDistanceToBorder (0 when downscaled).
 void aruco3Scale(cv::aruco::DetectorParameters& params, double minSide, double maxDim, int tauC);
 
 class ArucoBackend final : public MarkerDetector {

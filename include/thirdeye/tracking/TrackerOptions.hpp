@@ -54,12 +54,13 @@ struct ArucoOptions {
     /// `minSideLengthCanonical` pixels wide there, with one threshold window;
     /// corners are then refined at full resolution.
     bool fast = true;
-    /// px [minSideLengthCanonicalImg], tau_c; capped at the smallest wanted
-    /// marker's side, so small images are not downscaled at all.
+    /// px, tau_c: the smallest wanted marker's side in the search image;
+    /// capped at that marker's side, so small images are not downscaled at
+    /// all (OpenCV's minSideLengthCanonicalImg is set lower: te::aruco3Scale).
     int minSideLengthCanonical = 24;
     /// Smallest marker side to find in fast mode, as a fraction of the larger
     /// image side (0.025: 48 px at 1920x1080, 16 px at 640x480). Sets
-    /// minMarkerLengthRatioOriginalImg = max(0, minMarkerSize - tau_c / max(w, h)).
+    /// the search image's scale to tau_c / that side (te::aruco3Scale).
     double minMarkerSize = 0.025;
     /// [minMarkerLengthRatioOriginalImg] as is (with tau_c uncapped),
     /// overriding minMarkerSize; < 0: derived.
