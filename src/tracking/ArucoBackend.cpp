@@ -406,8 +406,26 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
                           std::vector<Detection>& out) {
     cv::Ptr<cv::aruco::DetectorParameters> params = m_params;
     const double maxDim = std::max(gray.cols, gray.rows);
+    // A marker that the frame's border clips is an open ring in ArUco3's
+    // thresholded search image (the black runs on past the border), which
+    // is no quadrilateral; OpenCV's full-resolution search still finds most.
+    // Framed by white, the ring closes (measured on 1216 markers of 196 px
+    // clipped by the border: 227 missed instead of 44... see
+    // docs/tracking.md). Only the whole frame's search: the fast path's
+    // regions are not clipped by the frame.
+    const bool framed = m_options.fast && minSidePx <= 0 && gray.type() == CV_8UC1;
+    const cv::Mat& img = framed ? m_framed : gray;
+    const cv::Point2f back = framed ? cv::Point2f(-kFrame, -kFrame) : cv::Point2f(0, 0);
+    if (framed) {
+        const cv::Size size(gray.cols + 2 * kFrame, gray.rows + 2 * kFrame);
+        if (m_framed.size() != size) {
+            m_framed.create(size, CV_8UC1);
+            m_framed.setTo(255);
+        }
+        gray.copyTo(m_framed(cv::Rect(kFrame, kFrame, gray.cols, gray.rows)));
+    }
     if (m_options.fast && m_options.minMarkerLengthRatio < 0)
-        aruco3Scale(*m_params, m_options.minMarkerSize * maxDim, maxDim,
+        aruco3Scale(*m_params, m_options.minMarkerSize * maxDim, std::max(img.cols, img.rows),
                     m_options.minSideLengthCanonical);
     if (minSidePx > 0) {
         // The fast path's hint, the same way, inside the region.
@@ -418,15 +436,15 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
     m_ids.clear();
     m_rejected.clear();
     m_secondLookFound = 0;
-    m_camera.offset = offset;
+    m_camera.offset = offset + back;
     const bool second = m_options.secondLook && params->useAruco3Detection;
     if (second) {
-        cv::aruco::detectMarkers(gray, m_dictionary, m_corners, m_ids, params, m_rejected);
-        secondLook(gray, *params, minSidePx > 0 ? minSidePx : m_options.minMarkerSize * maxDim);
+        cv::aruco::detectMarkers(img, m_dictionary, m_corners, m_ids, params, m_rejected);
+        secondLook(img, *params, minSidePx > 0 ? minSidePx : m_options.minMarkerSize * maxDim);
     } else {
-        cv::aruco::detectMarkers(gray, m_dictionary, m_corners, m_ids, params);
+        cv::aruco::detectMarkers(img, m_dictionary, m_corners, m_ids, params);
     }
-    refine(gray, params->useAruco3Detection ? m_ownFast : m_ownFull);
+    refine(img, params->useAruco3Detection ? m_ownFast : m_ownFull);
     // OpenCV 4.6's AprilTag refinement keeps AprilTag's pixel convention
     // (centres at half-integers): its corners sit about +0.5 px off
     // (measured +0.43 px mean on the synthetic sweep, where subpix and
@@ -437,8 +455,8 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
         Detection d;
         d.id = m_ids[i];
         for (int k = 0; k < 4; ++k)
-            d.corners[static_cast<std::size_t>(k)] =
-                m_corners[i][static_cast<std::size_t>(k)] + offset + cv::Point2f(shift, shift);
+            d.corners[static_cast<std::size_t>(k)] = m_corners[i][static_cast<std::size_t>(k)] +
+                                                     offset + back + cv::Point2f(shift, shift);
         out.push_back(d);
     }
 }

@@ -72,8 +72,10 @@ private:
     EdgeCamera m_camera;
     std::vector<cv::Point2f> m_edgePoints;
     std::vector<std::vector<cv::Point2f>> m_rejected;
-    cv::Mat m_canonical, m_binary; // the second look's marker image
-    int m_secondLookFound = 0;     // markers the second look added (last frame)
+    cv::Mat m_canonical, m_binary;   // the second look's marker image
+    int m_secondLookFound = 0;       // markers the second look added (last frame)
+    static constexpr int kFrame = 2; // px of white around the frame in fast mode
+    cv::Mat m_framed;                // the frame inside them
     void refine(const cv::Mat& gray, CornerRefinement method);
     void secondLook(const cv::Mat& gray, const cv::aruco::DetectorParameters& params,
                     double minSide);
