@@ -205,6 +205,32 @@ cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& o) {
     return p;
 }
 
+void aruco3Scale(cv::aruco::DetectorParameters& p, double minSide, double maxDim, int tauC) {
+    // ArUco3 searches an image scaled by tau_c / (tau_c + tau_i * max(w, h))
+    // (Romero-Ramirez et al. 2018, eq. 2); the smallest wanted side L is
+    // tc = min(tauC, L) px there.
+    const double tc = std::clamp(minSide, 4.0, static_cast<double>(tauC));
+    // But OpenCV 4.6 also drops every contour of fewer than 4 tau_c points
+    // in that image, and a tc px square's contour has 4 (tc - 1) points, at
+    // 45 degrees about 4 (0.71 tc - 1): at tau_c = tc it lost every marker
+    // of the promised side (48 px at 1080p: 92 points against 96) and
+    // turned ones up to about 1.4x it. So tau_c is set to the side of the
+    // smallest marker's contour turned 45 degrees, less 2 px for the
+    // threshold and blur, and tau_i so that the scale stays tc / L
+    // (measured on 1216 markers of 48 px at 1080p, tc = 24: tau_c 16 still
+    // found every one, tau_c 18 lost 192). A lower tau_c also makes OpenCV
+    // decode in a coarser pyramid level (the one where the side is still
+    // >= tau_c); the second look reads the candidates that fail there.
+    const int gate = std::max(2, static_cast<int>(tc * std::sqrt(0.5)) - 2);
+    p.minSideLengthCanonicalImg = gate;
+    p.minMarkerLengthRatioOriginalImg =
+        static_cast<float>(std::clamp(gate * (minSide / tc - 1) / maxDim, 0.0, 0.9));
+    // OpenCV's 3 px from the image border, checked in the downscaled image,
+    // also drops markers whose corner the border just clips (their contour
+    // follows the border there) that a full-resolution search keeps.
+    p.minDistanceToBorder = tc < minSide ? 0 : 3;
+}
+
 ArucoBackend::ArucoBackend(const ArucoOptions& options)
     : m_options(options), m_dictionary(arucoDictionary(options.dictionary)),
       m_params(arucoParameters(options)) {
@@ -382,39 +408,45 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
                           std::vector<Detection>& out) {
     cv::Ptr<cv::aruco::DetectorParameters> params = m_params;
     const double maxDim = std::max(gray.cols, gray.rows);
-    if (m_options.fast && m_options.minMarkerLengthRatio < 0) {
-        // ArUco3 finds markers down to tau_c + tau_i * max(w, h) pixels
-        // (Romero-Ramirez et al. 2018, eq. 2). For the smallest wanted side
-        // L = minMarkerSize * max(w, h): tau_c = min(option, L) and
-        // tau_i = (L - tau_c) / max(w, h).
-        const double L = m_options.minMarkerSize * maxDim;
-        const double tc = std::clamp(L, 4.0, static_cast<double>(m_options.minSideLengthCanonical));
-        m_params->minSideLengthCanonicalImg = static_cast<int>(tc);
-        m_params->minMarkerLengthRatioOriginalImg =
-            static_cast<float>(std::clamp((L - tc) / maxDim, 0.0, 0.9));
+    // A marker that the frame's border clips is an open ring in ArUco3's
+    // thresholded search image (the black runs on past the border), which
+    // is no quadrilateral; OpenCV's full-resolution search still finds most.
+    // Framed by white, the ring closes (measured on 1216 markers of 196 px
+    // clipped by the border: 227 missed instead of 44... see
+    // docs/tracking.md). Only the whole frame's search: the fast path's
+    // regions are not clipped by the frame.
+    const bool framed = m_options.fast && minSidePx <= 0 && gray.type() == CV_8UC1;
+    const cv::Mat& img = framed ? m_framed : gray;
+    const cv::Point2f back = framed ? cv::Point2f(-kFrame, -kFrame) : cv::Point2f(0, 0);
+    if (framed) {
+        const cv::Size size(gray.cols + 2 * kFrame, gray.rows + 2 * kFrame);
+        if (m_framed.size() != size) {
+            m_framed.create(size, CV_8UC1);
+            m_framed.setTo(255);
+        }
+        gray.copyTo(m_framed(cv::Rect(kFrame, kFrame, gray.cols, gray.rows)));
     }
+    if (m_options.fast && m_options.minMarkerLengthRatio < 0)
+        aruco3Scale(*m_params, m_options.minMarkerSize * maxDim, std::max(img.cols, img.rows),
+                    m_options.minSideLengthCanonical);
     if (minSidePx > 0) {
         // The fast path's hint, the same way, inside the region.
-        const double tc =
-            std::clamp(minSidePx, 4.0, static_cast<double>(m_options.minSideLengthCanonical));
-        m_roiParams->minSideLengthCanonicalImg = static_cast<int>(tc);
-        m_roiParams->minMarkerLengthRatioOriginalImg =
-            static_cast<float>(std::clamp((minSidePx - tc) / maxDim, 0.0, 0.9));
+        aruco3Scale(*m_roiParams, minSidePx, maxDim, m_options.minSideLengthCanonical);
         params = m_roiParams;
     }
     m_corners.clear();
     m_ids.clear();
     m_rejected.clear();
     m_secondLookFound = 0;
-    m_camera.offset = offset;
+    m_camera.offset = offset + back;
     const bool second = m_options.secondLook && params->useAruco3Detection;
     if (second) {
-        cv::aruco::detectMarkers(gray, m_dictionary, m_corners, m_ids, params, m_rejected);
-        secondLook(gray, *params, minSidePx > 0 ? minSidePx : m_options.minMarkerSize * maxDim);
+        cv::aruco::detectMarkers(img, m_dictionary, m_corners, m_ids, params, m_rejected);
+        secondLook(img, *params, minSidePx > 0 ? minSidePx : m_options.minMarkerSize * maxDim);
     } else {
-        cv::aruco::detectMarkers(gray, m_dictionary, m_corners, m_ids, params);
+        cv::aruco::detectMarkers(img, m_dictionary, m_corners, m_ids, params);
     }
-    refine(gray, params->useAruco3Detection ? m_ownFast : m_ownFull);
+    refine(img, params->useAruco3Detection ? m_ownFast : m_ownFull);
     // OpenCV 4.6's AprilTag refinement keeps AprilTag's pixel convention
     // (centres at half-integers): its corners sit about +0.5 px off
     // (measured +0.43 px mean on the synthetic sweep, where subpix and
@@ -428,7 +460,7 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
             p += cv::Point2f(shift, shift);
         // How surely it reads as this id (CodeMargin.hpp): drops false ids.
         const int border = std::max(1, m_options.borderBits);
-        CodeMargin q = arucoCodeMargin(gray, m_corners[i], *m_dictionary, d.id, border,
+        CodeMargin q = arucoCodeMargin(img, m_corners[i], *m_dictionary, d.id, border,
                                        m_options.detectInverted);
         if (m_options.minDecisionMargin > 0 && q.margin < m_options.minDecisionMargin) {
             // Perhaps the outline of the marker's paper (a narrow quiet
@@ -443,13 +475,13 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
             }
             const int cells = m_dictionary->markerSize + 2 * border;
             std::vector<cv::Point2f> refined = inner;
-            refineByEdges(gray, refined, std::clamp(0.6 * edge / cells, 1.5, 10.0), &m_camera,
+            refineByEdges(img, refined, std::clamp(0.6 * edge / cells, 1.5, 10.0), &m_camera,
                           m_edgePoints);
-            q = arucoCodeMargin(gray, refined, *m_dictionary, d.id, border,
+            q = arucoCodeMargin(img, refined, *m_dictionary, d.id, border,
                                 m_options.detectInverted);
             if (q.margin < m_options.minDecisionMargin) {
                 refined = inner; // the edges may not refine on small markers
-                q = arucoCodeMargin(gray, refined, *m_dictionary, d.id, border,
+                q = arucoCodeMargin(img, refined, *m_dictionary, d.id, border,
                                     m_options.detectInverted);
             }
             if (q.margin < m_options.minDecisionMargin)
@@ -459,8 +491,10 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
         d.hamming = q.hamming;
         d.decisionMargin = q.margin;
         for (int k = 0; k < 4; ++k)
+            // In the searched image's pixels (framed: kFrame px of white
+            // around the frame), the shift already applied above.
             d.corners[static_cast<std::size_t>(k)] =
-                m_corners[i][static_cast<std::size_t>(k)] + offset;
+                m_corners[i][static_cast<std::size_t>(k)] + offset + back;
         out.push_back(d);
     }
 }
