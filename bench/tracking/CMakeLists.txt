@@ -14,14 +14,17 @@ if(THIRDEYE_BUILD_TESTS)
     "^OpenCV detectMarkers, default parameters \\(baseline\\) +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+"
     "^ThirdEye default \\(aruco, .* +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+"
     "^ThirdEye video fast path \\(default \\+ tracker.video.enabled\\) +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+"
-    "^AprilTag default \\(decimate 2, refine edges\\) +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+"
+    "^AprilTag default \\(apriltag backend, detector auto = fast\\) +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+"
+    "^AprilTag 3 decimate 1 +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+ +[0-9]+\\.[0-9]+"
+    "AprilTag default \\(fast\\) against OpenCV's default on tag36h11: [0-9]+\\.[0-9]+x cpu"
     "default still-image setting on the sweep: [0-9]+\\.[0-9]+x cpu" "video fast path on the orbit: [0-9]+\\.[0-9]+x cpu"
     -- $<TARGET_FILE:bench_tracking_speed> --quick)
   add_test(NAME bench_tracking_accuracy_quick COMMAND ${PROJECT_SOURCE_DIR}/tests/bench/expect-figures.sh
     "^aruco default \\(ArUco3, edges\\) +[0-9]+/[0-9]+ +0( +[0-9]+\\.[0-9]+){7}$"
     "^aruco fast=false, apriltag refinement +[0-9]+/[0-9]+ +0( +[0-9]+\\.[0-9]+){7}$"
-    "^apriltag default \\(decimate 2\\) +[0-9]+/[0-9]+ +0( +[0-9]+\\.[0-9]+){7}$"
-    "^apriltag decimate 4 +[0-9]+/[0-9]+ +0( +[0-9]+\\.[0-9]+){7}$"
+    "^apriltag default \\(detector fast\\) +[0-9]+/[0-9]+ +0( +[0-9]+\\.[0-9]+){7}$"
+    "^apriltag3 \\(decimate 2\\) +[0-9]+/[0-9]+ +0( +[0-9]+\\.[0-9]+){7}$"
+    "^apriltag3 decimate 4 +[0-9]+/[0-9]+ +0( +[0-9]+\\.[0-9]+){7}$"
     -- $<TARGET_FILE:bench_tracking_accuracy> --quick)
   add_test(NAME bench_tracking_phase_quick COMMAND ${PROJECT_SOURCE_DIR}/tests/bench/expect-figures.sh
     "^DICT_4X4_50 total: [0-9]+ markers; ThirdEye default: [0-9]+ missed"
@@ -29,4 +32,15 @@ if(THIRDEYE_BUILD_TESTS)
     -- $<TARGET_FILE:bench_tracking_phase> --quick)
   set_tests_properties(bench_tracking_speed_quick bench_tracking_accuracy_quick bench_tracking_phase_quick
     PROPERTIES LABELS bench TIMEOUT 300)
+endif()
+
+# The apriltag backend's fast detector against AprilTag 3, case by case.
+te_add_executable(bench_tracking_apriltag SOURCES AprilTagSweepBench.cpp
+  LIBS te_bench_harness thirdeye::tracking thirdeye::input opencv_imgcodecs)
+if(THIRDEYE_BUILD_TESTS)
+  add_test(NAME bench_tracking_apriltag_quick COMMAND ${PROJECT_SOURCE_DIR}/tests/bench/expect-figures.sh
+    "^phase sweep: markers AprilTag 3 at decimate 1 finds and the fast default misses: [0-9]+"
+    "^accuracy sweep: markers AprilTag 3 at decimate 1 finds and the fast default misses: [0-9]+"
+    -- $<TARGET_FILE:bench_tracking_apriltag> --quick)
+  set_tests_properties(bench_tracking_apriltag_quick PROPERTIES LABELS bench TIMEOUT 300)
 endif()

@@ -12,7 +12,9 @@
 // moving around four markers: video). OpenCV runs on --threads threads
 // (default 1). Times are per frame: the process's CPU time (what the work
 // costs; the ratios' main figure) and wall time; "detect" and "pose" are the
-// tracker's own split (wall, ms).
+// tracker's own split (wall, ms). A third sequence draws the sweep's views
+// with tag36h11 codes: the apriltag backend's default (the fast detector)
+// against AprilTag 3 at decimate 2, 1 and 4 and OpenCV's default.
 #include <bench/TrackingCommon.hpp>
 #include <chrono>
 #include <cstdio>
@@ -64,10 +66,10 @@ void add(bench::Match& a, const bench::Match& b) {
 
 // Runs the baseline and every setting over the sequence, interleaved.
 std::vector<Result> measure(const Sequence& seq, const std::vector<bench::Setting>& settings,
-                            int repeats) {
+                            int repeats, const std::string& dictionary = "DICT_6X6_250") {
     std::vector<Result> results(settings.size() + 1);
     results[0].name = "OpenCV detectMarkers, default parameters (baseline)";
-    bench::OpenCvBaseline baseline(seq.camera, seq.markerSize, "DICT_6X6_250");
+    bench::OpenCvBaseline baseline(seq.camera, seq.markerSize, dictionary);
     std::vector<std::unique_ptr<Tracker>> trackers;
     for (std::size_t i = 0; i < settings.size(); ++i) {
         results[i + 1].name = settings[i].name;
@@ -166,45 +168,38 @@ int main(int argc, char** argv) {
     const auto orbitResults = measure(orbit, video, repeats);
     print(orbit, orbitResults);
 
-    // AprilTag runs on the same views drawn with tag36h11 codes; its
-    // speed-up is against the baseline on the ArUco sweep above.
-    {
-        const Sequence tags = bench::renderSequence(
-            "sweep, tag36h11 codes", bench::sweepScene(size, "DICT_APRILTAG_36h11"), frames);
-        const std::vector<bench::Setting> april = {
-            {"AprilTag default (decimate 2, refine edges)", {"tracker.backend=apriltag"}},
-            {"AprilTag decimate 4",
-             {"tracker.backend=apriltag", "tracker.apriltag.quaddecimate=4"}},
-        };
-        std::vector<Result> rs;
-        rs.push_back(sweepResults[0]);
-        for (const auto& s : april) {
-            Result r;
-            r.name = s.name;
-            auto t = makeTracker(bench::optionsFor(s, tags.markerSize),
-                                 CameraModel(tags.camera, "synthetic"));
-            std::vector<int> ids;
-            for (int rep = 0; rep < repeats; ++rep)
-                for (const Frame& f : tags.frames) {
-                    Timer t0;
-                    const auto& res = t->track(f);
-                    r.record(t0);
-                    r.detect.push_back(res.detectMs);
-                    r.pose.push_back(res.poseMs);
-                    if (rep)
-                        continue;
-                    ids.clear();
-                    for (const auto& m : res.markers)
-                        ids.push_back(m.id);
-                    add(r.match, bench::match(f, ids));
-                }
-            rs.push_back(r);
-        }
-        print(tags, rs);
-    }
+    // AprilTag families: the same views drawn with tag36h11 codes, every
+    // detector interleaved on the same frames, against OpenCV's default
+    // detectMarkers with DICT_APRILTAG_36h11 on them.
+    const Sequence tags = bench::renderSequence(
+        "sweep, tag36h11 codes", bench::sweepScene(size, "DICT_APRILTAG_36h11"), frames);
+    const std::vector<bench::Setting> april = {
+        {"AprilTag default (apriltag backend, detector auto = fast)", {"tracker.backend=apriltag"}},
+        {"AprilTag 3 decimate 2 (detector apriltag3, refine edges)",
+         {"tracker.backend=apriltag", "tracker.apriltag.detector=apriltag3"}},
+        {"AprilTag 3 decimate 1",
+         {"tracker.backend=apriltag", "tracker.apriltag.detector=apriltag3",
+          "tracker.apriltag.quaddecimate=1"}},
+        {"AprilTag 3 decimate 4",
+         {"tracker.backend=apriltag", "tracker.apriltag.detector=apriltag3",
+          "tracker.apriltag.quaddecimate=4"}},
+    };
+    const auto tagResults = measure(tags, april, repeats, "DICT_APRILTAG_36h11");
+    print(tags, tagResults);
 
     std::printf("\nratios (median baseline ms / median setting ms):\n");
     ratio("default still-image setting on the sweep", sweepResults, 1, 4);
     ratio("video fast path on the orbit", orbitResults, still.size() + 1, 12);
+    ratio("AprilTag default (fast) against OpenCV's default on tag36h11", tagResults, 1, 4);
+    // The same figures against AprilTag 3 itself (its median over ours).
+    for (std::size_t i : {std::size_t{2}, std::size_t{3}}) {
+        const double cpu = percentile(tagResults[i].cpu, 50) / percentile(tagResults[1].cpu, 50);
+        const double wall = percentile(tagResults[i].ms, 50) / percentile(tagResults[1].ms, 50);
+        std::printf("  AprilTag default (fast) against %s: %.1fx cpu, %.1fx wall; detected %d/%d, "
+                    "AprilTag 3 %d/%d\n",
+                    tagResults[i].name.c_str(), cpu, wall, tagResults[1].match.found,
+                    tagResults[1].match.expected, tagResults[i].match.found,
+                    tagResults[i].match.expected);
+    }
     return 0;
 }

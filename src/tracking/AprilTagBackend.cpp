@@ -1,5 +1,7 @@
 #include "AprilTagBackend.hpp"
 
+#include "AprilTagFastDetector.hpp"
+
 #include <algorithm>
 #include <apriltag/apriltag.h>
 #include <cmath>
@@ -119,8 +121,14 @@ namespace {
 
 void describeAprilTag(Binder& tracker, TrackerOptions& o) {
     AprilTagOptions& at = o.apriltag;
-    auto ap = tracker.group("apriltag", "AprilTag 3 backend (apriltag_detector_t)");
+    auto ap = tracker.group("apriltag", "AprilTag backend: the fast ArUco3 search or AprilTag 3 "
+                                        "(apriltag_detector_t), see detector");
     ap.field("family", &at.family, "Tag family").oneOf(aprilTagFamilyNames());
+    ap.field("detector", &at.detector,
+             "fast: the aruco backend's ArUco3 search with OpenCV's DICT_APRILTAG_* codes "
+             "(tag16h5, tag25h9, tag36h11; about 6x faster, tuned by tracker.aruco.*); "
+             "apriltag3: AprilTag 3's own detector (the keys below); auto: fast where the family "
+             "has it (docs/tracking.md)");
     ap.field("quaddecimate", &at.quadDecimate,
              "Find quads at 1/n resolution (faster, slightly less accurate); decoding stays at "
              "full resolution")
@@ -146,6 +154,9 @@ void describeAprilTag(Binder& tracker, TrackerOptions& o) {
 
     if (!tracker.reading() || o.backend != "apriltag")
         return;
+    if (resolveAprilTagDetector(at) == AprilTagDetector::Fast && at.minDecisionMargin > 0)
+        logWarning("tracker.apriltag.mindecisionmargin has no effect with the fast detector "
+                   "(no decision margin there); set tracker.apriltag.detector = apriltag3");
     if (o.threshold >= 0)
         logWarning(
             "tracker.threshold = " + std::to_string(o.threshold) +
@@ -162,6 +173,8 @@ DetectorBackend apriltagDetectorBackend() {
     return {.name = "apriltag",
             .describe = describeAprilTag,
             .create = [](const TrackerOptions& o) -> std::unique_ptr<MarkerDetector> {
+                if (resolveAprilTagDetector(o.apriltag) == AprilTagDetector::Fast)
+                    return makeAprilTagFastDetector(o);
                 return std::make_unique<AprilTagBackend>(o.apriltag);
             }};
 }

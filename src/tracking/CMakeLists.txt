@@ -10,7 +10,7 @@ macro(te_detector_backend name)
 endmacro()
 
 te_detector_backend(aruco ArucoBackend.cpp)
-te_detector_backend(apriltag AprilTagBackend.cpp)
+te_detector_backend(apriltag AprilTagBackend.cpp AprilTagFastDetector.cpp)
 
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/DetectorBackends.inc CONTENT "${_te_backend_list}")
 

@@ -85,14 +85,31 @@ struct ArucoOptions {
     int borderBits = 1; ///< from tracker.borderwidth (see docs/tracking.md)
 };
 
+/// Which detector the apriltag backend runs (AprilTagFastDetector.hpp):
+/// `Fast`, the aruco backend's ArUco3 candidate search with OpenCV's
+/// DICT_APRILTAG_* codes (tag16h5, tag25h9, tag36h11 only), or
+/// `AprilTag3`, AprilTag 3's own detector; `Auto`: Fast where the family
+/// has it, else AprilTag3.
+enum class AprilTagDetector { Auto, Fast, AprilTag3 };
+
+template <>
+struct EnumNames<AprilTagDetector> {
+    static constexpr const char* kind = "AprilTag detector";
+    static constexpr EnumName<AprilTagDetector> table[] = {
+        {AprilTagDetector::Auto, "auto"},
+        {AprilTagDetector::Fast, "fast"},
+        {AprilTagDetector::AprilTag3, "apriltag3"}};
+};
+
 /// AprilTag 3 (apriltag_detector_t fields in brackets).
 struct AprilTagOptions {
     std::string family = "tag36h11"; ///< tag36h11, tag25h9, tag16h5, tagStandard41h12
-    double quadDecimate = 2.0;       ///< [quad_decimate] quads found at 1/n resolution
-    double quadSigma = 0.0;          ///< px [quad_sigma] Gaussian blur before segmentation
-    int threads = 1;                 ///< [nthreads]
-    bool refineEdges = true;         ///< [refine_edges] snap edges to strong gradients
-    double decodeSharpening = 0.25;  ///< [decode_sharpening]
+    AprilTagDetector detector = AprilTagDetector::Auto; ///< tracker.apriltag.detector
+    double quadDecimate = 2.0;      ///< [quad_decimate] quads found at 1/n resolution
+    double quadSigma = 0.0;         ///< px [quad_sigma] Gaussian blur before segmentation
+    int threads = 1;                ///< [nthreads]
+    bool refineEdges = true;        ///< [refine_edges] snap edges to strong gradients
+    double decodeSharpening = 0.25; ///< [decode_sharpening]
     /// Bit errors corrected (apriltag_detector_add_family_bits); -1: per
     /// family, 0 for tag16h5 and tag25h9 (minimum Hamming distances 5 and 9
     /// leave too little room: corrected decodes there are mostly false ids),

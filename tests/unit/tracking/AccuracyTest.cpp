@@ -133,15 +133,28 @@ TEST(AccuracyTest, ArucoDefaultsOnSyntheticSweep) {
                     .projectionWorst = 0.5});   // measured 0.42 px (kept: already 1.2x)
 }
 
-TEST(AccuracyTest, AprilTagDefaultsOnTag36h11Sweep) {
+TEST(AccuracyTest, AprilTag3DefaultsOnTag36h11Sweep) {
+    expectAccurate(measure(sweep("DICT_APRILTAG_36h11", {0, 9, 300}),
+                           {"tracker.backend=apriltag", "tracker.apriltag.detector=apriltag3"}, 24),
+                   "apriltag",
+                   {.cornerMedian = 0.2,         // measured 0.071 px
+                    .cornerWorst = 1.0,          // measured 0.40 px
+                    .rotationMedian = 0.15,      // measured 0.054 deg
+                    .translationMedian = 0.0012, // measured 0.049 %
+                    .projectionWorst = 0.3});    // measured 0.11 px
+}
+
+// The apriltag backend's default detector (fast: the aruco search with
+// DICT_APRILTAG_36h11) holds the aruco default's bounds.
+TEST(AccuracyTest, AprilTagFastDefaultOnTag36h11Sweep) {
     expectAccurate(
         measure(sweep("DICT_APRILTAG_36h11", {0, 9, 300}), {"tracker.backend=apriltag"}, 24),
-        "apriltag",
-        {.cornerMedian = 0.2,         // measured 0.071 px
-         .cornerWorst = 1.0,          // measured 0.40 px
-         .rotationMedian = 0.15,      // measured 0.054 deg
-         .translationMedian = 0.0012, // measured 0.049 %
-         .projectionWorst = 0.3});    // measured 0.11 px
+        "apriltag fast",
+        {.cornerMedian = 0.2,        // measured 0.076 px
+         .cornerWorst = 1.0,         // measured 0.49 px
+         .rotationMedian = 0.2,      // measured 0.075 deg
+         .translationMedian = 0.001, // measured 0.042 %
+         .projectionWorst = 0.5});   // measured 0.42 px
 }
 
 TEST(AccuracyTest, FilterLowersJitterOfAStaticCamera) {

@@ -14,7 +14,7 @@ endif()
 # Recall and false ids on sweeps that cannot be tuned to (issue 12); the
 # renderer is the phase benchmark's (bench/tracking/PhaseSweep.hpp).
 te_add_test(te_tracking_sweep_tests
-  SOURCES PhaseSweepTest.cpp FalsePositiveTest.cpp
+  SOURCES PhaseSweepTest.cpp FalsePositiveTest.cpp AprilTagFastTest.cpp
   LIBS thirdeye::tracking thirdeye::input opencv_imgcodecs
   LABELS unit)
 target_include_directories(te_tracking_sweep_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/tracking)
