@@ -9,9 +9,11 @@
 //     at 10-60 degrees per frame, noise and a light gradient).
 // Printed: markers each detector misses per condition, and every marker
 // AprilTag 3 at decimate 1 finds that the fast default misses (the goal:
-// none), with the time each detector took over the same images.
+// none; tags with a corner outside the image are counted apart), with the
+// time each detector took over the same images.
 //
 //   bench_tracking_apriltag [--quick] [--family tag36h11] [--frames N]
+//                           [--arrangements spaced,adjacent,border,narrow]
 #include "PhaseSweep.hpp"
 
 #include <algorithm>
@@ -72,11 +74,25 @@ int main(int argc, char** argv) {
         quick ? std::vector<sweep::Condition>{sweep::Condition::Clean, sweep::Condition::Jpeg75}
               : std::vector<sweep::Condition>{sweep::Condition::Clean, sweep::Condition::Blur1,
                                               sweep::Condition::Noise4, sweep::Condition::Jpeg75};
-    const std::vector<sweep::Arrangement> arrangements =
+    std::vector<sweep::Arrangement> arrangements =
         quick ? std::vector<sweep::Arrangement>{sweep::Arrangement::Spaced}
               : std::vector<sweep::Arrangement>{
                     sweep::Arrangement::Spaced, sweep::Arrangement::Adjacent,
                     sweep::Arrangement::Border, sweep::Arrangement::NarrowZone};
+    // --arrangements spaced,adjacent,border,narrow: a subset (to split a run).
+    const std::string only = stringOption(argc, argv, "--arrangements", "");
+    if (!only.empty()) {
+        std::vector<sweep::Arrangement> picked;
+        const std::pair<const char*, sweep::Arrangement> keys[] = {
+            {"spaced", sweep::Arrangement::Spaced},
+            {"adjacent", sweep::Arrangement::Adjacent},
+            {"border", sweep::Arrangement::Border},
+            {"narrow", sweep::Arrangement::NarrowZone}};
+        for (const auto& [key, a] : keys)
+            if (only.find(key) != std::string::npos)
+                picked.push_back(a);
+        arrangements = picked;
+    }
     const int phases = 8;
     std::printf("apriltag backend, %s (%s): fast detector against AprilTag 3, one thread\n",
                 family.c_str(), dict.c_str());
@@ -89,10 +105,10 @@ int main(int argc, char** argv) {
     std::printf(" %9s\n", "ref-only");
     std::vector<int> totalMissed(detectors.size(), 0), totalWrong(detectors.size(), 0);
     std::vector<double> totalMs(detectors.size(), 0);
-    int totalMarkers = 0, refOnlyAll = 0, images = 0;
+    int totalMarkers = 0, refOnlyAll = 0, clippedAll = 0, images = 0;
     for (auto arr : arrangements)
         for (auto cond : conditions) {
-            int markers = 0, refOnly = 0;
+            int markers = 0, refOnly = 0, refOnlyClipped = 0;
             std::vector<int> missed(detectors.size(), 0), wrong(detectors.size(), 0);
             for (double side : sides) {
                 sweep::Layout l{dict, side, arr, {1920, 1080}};
@@ -136,6 +152,19 @@ int main(int argc, char** argv) {
                         for (std::size_t k = 0; k < detectors.size(); ++k)
                             missed[k] += found[k][i] ? 0 : 1;
                         if (found[kRef][i] && !found[kOurs][i]) {
+                            // A corner outside the image (the layout's
+                            // sub-module offset can push a turned marker
+                            // over the edge): AprilTag 3 extrapolates such
+                            // quads, ArUco needs the whole contour. Counted
+                            // apart from the goal's fully visible tags.
+                            bool inside = true;
+                            for (const auto& c : batch[i].corners)
+                                inside = inside && c.x >= -0.5f && c.y >= -0.5f &&
+                                         c.x <= img.cols - 0.5f && c.y <= img.rows - 0.5f;
+                            if (!inside) {
+                                ++refOnlyClipped;
+                                continue;
+                            }
                             ++refOnly;
                             if (refOnly <= 5)
                                 std::printf("  ref-only: side %.0f angle %.0f centre (%.3f, "
@@ -149,7 +178,11 @@ int main(int argc, char** argv) {
             std::printf("%-18s %-8s %7d", sweep::name(arr), sweep::name(cond), markers);
             for (std::size_t k = 0; k < detectors.size(); ++k)
                 std::printf(" %10d miss%s", missed[k], wrong[k] ? "!" : " ");
-            std::printf(" %9d\n", refOnly);
+            std::printf(" %9d", refOnly);
+            if (refOnlyClipped)
+                std::printf(" (+%d with a corner outside the image)", refOnlyClipped);
+            std::printf("\n");
+            clippedAll += refOnlyClipped;
             std::fflush(stdout);
             totalMarkers += markers;
             refOnlyAll += refOnly;
@@ -163,8 +196,8 @@ int main(int argc, char** argv) {
         std::printf(" %s: %d missed, %d false, %.1f ms/image;", detectors[k].name.c_str(),
                     totalMissed[k], totalWrong[k], totalMs[k] / std::max(1, images));
     std::printf("\nphase sweep: markers AprilTag 3 at decimate 1 finds and the fast default "
-                "misses: %d (goal 0)\n",
-                refOnlyAll);
+                "misses: %d (goal 0); and %d with a corner outside the image\n",
+                refOnlyAll, clippedAll);
 
     // The accuracy sweep's views, by id per frame (one tracker per detector,
     // reset per frame: independent views).

@@ -128,7 +128,7 @@ TEST(AccuracyTest, ArucoDefaultsOnSyntheticSweep) {
     expectAccurate(measure(sweep("DICT_6X6_250", {3, 17, 42}), {}, 24), "aruco",
                    {.cornerMedian = 0.2,        // measured 0.077 px
                     .cornerWorst = 1.0,         // measured 0.49 px
-                    .rotationMedian = 0.2,      // measured 0.075 deg
+                    .rotationMedian = 0.2,      // measured 0.068 deg
                     .translationMedian = 0.001, // measured 0.042 %
                     .projectionWorst = 0.5});   // measured 0.42 px (kept: already 1.2x)
 }
@@ -150,9 +150,9 @@ TEST(AccuracyTest, AprilTagFastDefaultOnTag36h11Sweep) {
     expectAccurate(
         measure(sweep("DICT_APRILTAG_36h11", {0, 9, 300}), {"tracker.backend=apriltag"}, 24),
         "apriltag fast",
-        {.cornerMedian = 0.2,        // measured 0.076 px
+        {.cornerMedian = 0.2,        // measured 0.074 px
          .cornerWorst = 1.0,         // measured 0.49 px
-         .rotationMedian = 0.2,      // measured 0.075 deg
+         .rotationMedian = 0.2,      // measured 0.068 deg
          .translationMedian = 0.001, // measured 0.042 %
          .projectionWorst = 0.5});   // measured 0.42 px
 }
