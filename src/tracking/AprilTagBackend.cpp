@@ -154,7 +154,9 @@ void describeAprilTag(Binder& tracker, TrackerOptions& o) {
 
     if (!tracker.reading() || o.backend != "apriltag")
         return;
-    if (resolveAprilTagDetector(at) == AprilTagDetector::Fast && at.minDecisionMargin > 0)
+    // Set by the user (not the default): AprilTag 3's margin filter.
+    if (resolveAprilTagDetector(at) == AprilTagDetector::Fast &&
+        at.minDecisionMargin != AprilTagOptions{}.minDecisionMargin)
         logWarning("tracker.apriltag.mindecisionmargin has no effect with the fast detector "
                    "(no decision margin there); set tracker.apriltag.detector = apriltag3");
     if (o.threshold >= 0)

@@ -102,9 +102,9 @@ struct Tally {
 
 // Markers `ours` misses that `ref` finds on the sampled sweep of one side.
 Tally compare(MarkerDetector& ours, MarkerDetector& ref, double side, sweep::Condition cond,
-              bool report) {
+              bool report, sweep::Arrangement arr = sweep::Arrangement::Spaced) {
     const std::string dict = "DICT_APRILTAG_36h11";
-    sweep::Layout l{dict, side, sweep::Arrangement::Spaced, {1920, 1080}};
+    sweep::Layout l{dict, side, arr, {1920, 1080}};
     std::vector<cv::Point2d> offsets;
     for (int i = 0; i < 8; ++i)
         offsets.emplace_back(i / 8.0, ((i * 3) % 8) / 8.0);
@@ -133,7 +133,11 @@ Tally compare(MarkerDetector& ours, MarkerDetector& ref, double side, sweep::Con
             ++t.markers;
             t.oursFound += a[i];
             t.refFound += b[i];
-            if (b[i] && !a[i]) {
+            bool inside = true;
+            for (const auto& c : batch[i].corners)
+                inside = inside && c.x >= -0.5f && c.y >= -0.5f && c.x <= img.cols - 0.5f &&
+                         c.y <= img.rows - 0.5f;
+            if (b[i] && !a[i] && inside) {
                 ++t.refOnly;
                 if (report)
                     ADD_FAILURE() << "tag36h11 side " << side << " " << sweep::name(cond)
@@ -159,6 +163,19 @@ TEST(AprilTagFast, FindsEveryTagAprilTag3AtDecimate1FindsOnASampledPhaseSweep) {
             // The comparison means something only where the reference finds.
             EXPECT_GE(t.refFound, 44) << side << " " << sweep::name(cond);
         }
+}
+
+// Tags touching the image border (their bounding box 1 px from it), wholly
+// inside the image: AprilTag 3 finds them, so must the fast detector.
+TEST(AprilTagFast, FindsTagsTouchingTheImageBorder) {
+    auto ours = aprilTag({});
+    auto ref = aprilTag({"tracker.apriltag.detector=apriltag3", "tracker.apriltag.quaddecimate=1"});
+    for (double side : {48.0, 102.0}) {
+        const Tally t =
+            compare(*ours, *ref, side, sweep::Condition::Clean, true, sweep::Arrangement::Border);
+        EXPECT_EQ(t.refOnly, 0) << side;
+        EXPECT_EQ(t.wrong, 0) << side;
+    }
 }
 
 // The comparison above can fail: a fast detector told not to look for tags
