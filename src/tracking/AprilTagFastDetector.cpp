@@ -95,11 +95,14 @@ public:
         }
         // ArUco drops candidates within 3 px of the (downscaled) image's
         // border; AprilTag 3 finds tags touching it. The frame is searched
-        // with its edge pixels repeated kPad px outward (phase sweep, tags
-        // touching the border, wholly inside: 32 of 672 missed that AprilTag
-        // 3 at decimate 1 found without it, none with it; the copy's cost
-        // was lost in the noise of bench_tracking_speed).
-        cv::copyMakeBorder(gray, m_padded, kPad, kPad, kPad, kPad, cv::BORDER_REPLICATE);
+        // inside a white frame of kPad px, a quiet zone for a tag at the
+        // edge (phase sweep, tags touching the border and wholly inside:
+        // 32 of 672 missed that AprilTag 3 at decimate 1 found without it;
+        // repeating the edge pixels instead still lost blurred ones, whose
+        // edge row is dark; the copy's cost was lost in the noise of
+        // bench_tracking_speed).
+        cv::copyMakeBorder(gray, m_padded, kPad, kPad, kPad, kPad, cv::BORDER_CONSTANT,
+                           cv::Scalar(255));
         const auto pad = static_cast<float>(kPad);
         m_aruco.detect(m_padded, minSidePx, offset - cv::Point2f(pad, pad), out);
     }

@@ -170,12 +170,12 @@ TEST(AprilTagFast, FindsEveryTagAprilTag3AtDecimate1FindsOnASampledPhaseSweep) {
 TEST(AprilTagFast, FindsTagsTouchingTheImageBorder) {
     auto ours = aprilTag({});
     auto ref = aprilTag({"tracker.apriltag.detector=apriltag3", "tracker.apriltag.quaddecimate=1"});
-    for (double side : {48.0, 102.0}) {
-        const Tally t =
-            compare(*ours, *ref, side, sweep::Condition::Clean, true, sweep::Arrangement::Border);
-        EXPECT_EQ(t.refOnly, 0) << side;
-        EXPECT_EQ(t.wrong, 0) << side;
-    }
+    for (double side : {48.0, 56.0, 102.0})
+        for (auto cond : {sweep::Condition::Clean, sweep::Condition::Blur1}) {
+            const Tally t = compare(*ours, *ref, side, cond, true, sweep::Arrangement::Border);
+            EXPECT_EQ(t.refOnly, 0) << side << " " << sweep::name(cond);
+            EXPECT_EQ(t.wrong, 0) << side << " " << sweep::name(cond);
+        }
 }
 
 // The comparison above can fail: a fast detector told not to look for tags
