@@ -128,20 +128,33 @@ TEST(AccuracyTest, ArucoDefaultsOnSyntheticSweep) {
     expectAccurate(measure(sweep("DICT_6X6_250", {3, 17, 42}), {}, 24), "aruco",
                    {.cornerMedian = 0.2,        // measured 0.077 px
                     .cornerWorst = 1.0,         // measured 0.49 px
-                    .rotationMedian = 0.2,      // measured 0.075 deg
+                    .rotationMedian = 0.2,      // measured 0.068 deg
                     .translationMedian = 0.001, // measured 0.042 %
                     .projectionWorst = 0.5});   // measured 0.42 px (kept: already 1.2x)
 }
 
-TEST(AccuracyTest, AprilTagDefaultsOnTag36h11Sweep) {
+TEST(AccuracyTest, AprilTag3DefaultsOnTag36h11Sweep) {
+    expectAccurate(measure(sweep("DICT_APRILTAG_36h11", {0, 9, 300}),
+                           {"tracker.backend=apriltag", "tracker.apriltag.detector=apriltag3"}, 24),
+                   "apriltag",
+                   {.cornerMedian = 0.2,         // measured 0.071 px
+                    .cornerWorst = 1.0,          // measured 0.40 px
+                    .rotationMedian = 0.15,      // measured 0.054 deg
+                    .translationMedian = 0.0012, // measured 0.049 %
+                    .projectionWorst = 0.3});    // measured 0.11 px
+}
+
+// The apriltag backend's default detector (fast: the aruco search with
+// DICT_APRILTAG_36h11) holds the aruco default's bounds.
+TEST(AccuracyTest, AprilTagFastDefaultOnTag36h11Sweep) {
     expectAccurate(
         measure(sweep("DICT_APRILTAG_36h11", {0, 9, 300}), {"tracker.backend=apriltag"}, 24),
-        "apriltag",
-        {.cornerMedian = 0.2,         // measured 0.071 px
-         .cornerWorst = 1.0,          // measured 0.40 px
-         .rotationMedian = 0.15,      // measured 0.054 deg
-         .translationMedian = 0.0012, // measured 0.049 %
-         .projectionWorst = 0.3});    // measured 0.11 px
+        "apriltag fast",
+        {.cornerMedian = 0.2,        // measured 0.074 px
+         .cornerWorst = 1.0,         // measured 0.49 px
+         .rotationMedian = 0.2,      // measured 0.068 deg
+         .translationMedian = 0.001, // measured 0.042 %
+         .projectionWorst = 0.5});   // measured 0.42 px
 }
 
 TEST(AccuracyTest, FilterLowersJitterOfAStaticCamera) {
