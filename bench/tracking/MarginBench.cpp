@@ -89,8 +89,13 @@ double cornerTolerance(const std::string& dict, double side) {
 std::vector<Detection> detect(const std::string& backend, std::vector<std::string> o,
                               const cv::Mat& img) {
     o.push_back("tracker." + backend + ".mindecisionmargin=0");
-    if (backend == "apriltag")
+    if (backend == "apriltag") {
+        // AprilTag 3 itself: its margin (grey levels) is what
+        // tracker.apriltag.mindecisionmargin filters; the fast detector's is
+        // the aruco one, measured above with the DICT_APRILTAG_* sets.
         o.push_back("tracker.backend=apriltag");
+        o.push_back("tracker.apriltag.detector=apriltag3");
+    }
     static std::map<std::string, std::unique_ptr<MarkerDetector>> cache;
     std::string key = backend;
     for (const auto& s : o)

@@ -170,8 +170,10 @@ void describeAprilTag(Binder& tracker, TrackerOptions& o) {
     // Set by the user (not the default): AprilTag 3's margin filter.
     if (resolveAprilTagDetector(at) == AprilTagDetector::Fast &&
         at.minDecisionMargin != AprilTagOptions{}.minDecisionMargin)
-        logWarning("tracker.apriltag.mindecisionmargin has no effect with the fast detector "
-                   "(no decision margin there); set tracker.apriltag.detector = apriltag3");
+        logWarning("tracker.apriltag.mindecisionmargin (AprilTag 3's, in grey levels) has no "
+                   "effect with the fast detector, which drops uncertain reads by "
+                   "tracker.aruco.mindecisionmargin (0..1); set tracker.apriltag.detector = "
+                   "apriltag3 to use it");
     if (o.threshold >= 0)
         logWarning(
             "tracker.threshold = " + std::to_string(o.threshold) +

@@ -13,8 +13,7 @@
 namespace te {
 
 namespace {
-constexpr double kSearchMargin = 0.6;
-// Edge pixels repeated around the frame (see detect()).
+// px of white around the frame (see detect()).
 constexpr int kPad = 8;
 } // namespace
 
@@ -53,18 +52,11 @@ ArucoOptions aprilTagFastArucoOptions(const TrackerOptions& o) {
     // Every AprilTag family has one black border cell (tracker.borderwidth
     // is the family's, as with AprilTag 3).
     a.borderBits = 1;
-    // Search down to kSearchMargin of the promised smallest side. OpenCV 4.6
-    // drops ArUco3 contours with fewer than 4 tau_c points, and a side
-    // turned 45 degrees has about 1/sqrt(2) as many points as pixels of
-    // length: searching to exactly minmarkersize loses every tag there at
-    // that size, and tags turned 30-60 degrees below 1/sqrt(2) of it
-    // (measured on the phase sweep, tag36h11 at 48 px at 1080p, 0-90 degrees
-    // in 5 degree steps: 33 of 152 missed at 0.8, 4 at 0.7, none at 0.65
-    // and 0.6, where AprilTag 3 at decimate 1 finds all). The larger search
-    // image cost no measurable time (bench_tracking_speed: 4.36 ms at 0.8,
-    // 4.18 ms at 0.6, noise).
-    if (a.minMarkerLengthRatio < 0)
-        a.minMarkerSize *= kSearchMargin;
+    // The search goes down to minmarkersize itself: aruco3Scale sets
+    // OpenCV's contour gate from the smallest tag's contour turned 45
+    // degrees (before it did, this detector had to search to 0.6 of it to
+    // find 48 px tags at 1080p turned 30-60 degrees; docs/tracking.md).
+
     // AprilTag's maxhamming h, in OpenCV's terms: identify() accepts
     // int(maxCorrectionBits * rate) bit errors, so h + 0.5 over the
     // dictionary's capability gives exactly h (capped by the capability).

@@ -34,7 +34,7 @@ struct Detection {
     /// Bits corrected when decoding; -1 when the backend does not say.
     int hamming = -1;
     /// How surely the code read, higher is surer (MarkerInfo::decisionMargin:
-    /// apriltag in grey levels, aruco 0..1); -1 when the backend has none.
+    /// AprilTag 3 in grey levels, the aruco search 0..1); -1 when none.
     float decisionMargin = -1;
 };
 

@@ -58,8 +58,9 @@ struct MarkerInfo {
     int solutionCount = 0; ///< valid entries of `solutions` (0..2)
     int chosen = 0;        ///< which solution rvec/tvec came from (before filtering)
     int hamming = -1;      ///< bits the backend corrected when decoding (-1: not reported)
-    /// How surely the code read, higher is surer (-1: not reported). apriltag:
-    /// AprilTag's decision margin, grey levels; aruco: the least certain
+    /// How surely the code read, higher is surer (-1: not reported). AprilTag 3
+    /// (apriltag, detector apriltag3): its decision margin, grey levels; aruco
+    /// and the apriltag backend's fast detector: the least certain
     /// cell's distance from the black/white threshold over half the
     /// contrast, 0..1 (tracker.aruco.mindecisionmargin, docs/tracking.md).
     float decisionMargin = -1;

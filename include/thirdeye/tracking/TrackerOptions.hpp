@@ -134,10 +134,11 @@ struct PoseOptions {
     double ambiguityRatio = 0.4;
 };
 
-/// Video fast path: search only near the markers of the previous frame (in
-/// ArUco3 mode, scaled from their sizes); search the whole frame every
-/// fullSearchInterval frames (new markers), and at once when a marker of
-/// the previous frame is not found near where it was.
+/// Video fast path: search only near the markers of the previous frame
+/// (regions extended along their last motion; in ArUco3 mode, scaled from
+/// their sizes) and near markers lost in the last fullSearchInterval frames;
+/// search the whole frame every fullSearchInterval frames (new markers), and
+/// at once when a marker of the previous frame is not found near where it was.
 struct VideoOptions {
     bool enabled = false;        ///< off: every frame is searched whole
     int fullSearchInterval = 10; ///< frames: search the whole frame at least this often

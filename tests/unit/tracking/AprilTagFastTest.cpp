@@ -45,8 +45,9 @@ std::vector<Detection> detectOne(MarkerDetector& det, const std::string& dict, i
     return out;
 }
 
-// AprilTag 3 reports a decision margin, the fast detector none (-1): that
-// tells which of the two `auto` chose.
+// AprilTag 3 reports its decision margin in grey levels (above 100 for a
+// clean tag), the fast detector the aruco backend's (0..1): that tells which
+// of the two `auto` chose.
 TEST(AprilTagFast, AutoIsFastWhereOpenCvHasTheFamily) {
     for (const char* fam : {"tag36h11", "tag25h9", "tag16h5"}) {
         const std::string dict = std::string("DICT_APRILTAG_") + (fam + 3);
@@ -55,12 +56,12 @@ TEST(AprilTagFast, AutoIsFastWhereOpenCvHasTheFamily) {
         const auto out = detectOne(*det, dict, 3);
         ASSERT_EQ(out.size(), 1u) << fam;
         EXPECT_EQ(out[0].id, 3);
-        EXPECT_EQ(out[0].decisionMargin, -1.0f) << fam << ": not the fast detector";
+        EXPECT_LE(out[0].decisionMargin, 1.0f) << fam << ": not the fast detector";
     }
     auto april3 = aprilTag({"tracker.apriltag.detector=apriltag3"});
     const auto out = detectOne(*april3, "DICT_APRILTAG_36h11", 3);
     ASSERT_EQ(out.size(), 1u);
-    EXPECT_GT(out[0].decisionMargin, 0.0f) << "apriltag3 must be AprilTag 3";
+    EXPECT_GT(out[0].decisionMargin, 1.0f) << "apriltag3 must be AprilTag 3";
 }
 
 TEST(AprilTagFast, AutoKeepsAprilTag3ForFamiliesOpenCvLacks) {
@@ -179,10 +180,10 @@ TEST(AprilTagFast, FindsTagsTouchingTheImageBorder) {
 }
 
 // The comparison above can fail: a fast detector told not to look for tags
-// below 128 px (minmarkersize 0.0667 at 1920; it searches to 0.6 of that,
-// 77 px) misses the 64 px ones AprilTag 3 finds, and compare() counts them.
+// below 192 px (minmarkersize 0.1 at 1920) misses the 64 px ones AprilTag 3
+// finds, and compare() counts them.
 TEST(AprilTagFast, RecallComparisonSeesMisses) {
-    auto ours = aprilTag({"tracker.aruco.minmarkersize=0.0667"});
+    auto ours = aprilTag({"tracker.aruco.minmarkersize=0.1"});
     auto ref = aprilTag({"tracker.apriltag.detector=apriltag3", "tracker.apriltag.quaddecimate=1"});
     const Tally t = compare(*ours, *ref, 64, sweep::Condition::Clean, false);
     EXPECT_GE(t.refOnly, 20) << "found " << t.oursFound << " of " << t.markers;
