@@ -13,6 +13,7 @@
 namespace te {
 
 namespace {
+constexpr double kSearchMargin = 0.6;
 // px of white around the frame (see detect()).
 constexpr int kPad = 8;
 } // namespace
@@ -52,11 +53,20 @@ ArucoOptions aprilTagFastArucoOptions(const TrackerOptions& o) {
     // Every AprilTag family has one black border cell (tracker.borderwidth
     // is the family's, as with AprilTag 3).
     a.borderBits = 1;
-    // The search goes down to minmarkersize itself: aruco3Scale sets
-    // OpenCV's contour gate from the smallest tag's contour turned 45
-    // degrees (before it did, this detector had to search to 0.6 of it to
-    // find 48 px tags at 1080p turned 30-60 degrees; docs/tracking.md).
-
+    // Search down to kSearchMargin of the promised smallest side. OpenCV 4.6
+    // drops ArUco3 contours with fewer than 4 tau_c points, and a side
+    // turned 45 degrees has about 1/sqrt(2) as many points as pixels of
+    // length: searching to exactly minmarkersize loses every tag there at
+    // that size, and tags turned 30-60 degrees below 1/sqrt(2) of it
+    // (measured on the phase sweep, tag36h11 at 48 px at 1080p, 0-90 degrees
+    // in 5 degree steps: 33 of 152 missed at 0.8, 4 at 0.7, none at 0.65
+    // and 0.6, where AprilTag 3 at decimate 1 finds all). aruco3Scale now
+    // sets that gate from the turned contour, but 1.0 still lost 7 tags of
+    // 48 px turned 20-80 degrees, adjacent or on paper with a narrow quiet
+    // zone, that AprilTag 3 found, and 0.8 lost some of them; 0.6 none
+    // (bench_tracking_apriltag). It costs time: docs/tracking.md.
+    if (a.minMarkerLengthRatio < 0)
+        a.minMarkerSize *= kSearchMargin;
     // AprilTag's maxhamming h, in OpenCV's terms: identify() accepts
     // int(maxCorrectionBits * rate) bit errors, so h + 0.5 over the
     // dictionary's capability gives exactly h (capped by the capability).

@@ -180,8 +180,8 @@ TEST(AprilTagFast, FindsTagsTouchingTheImageBorder) {
 }
 
 // The comparison above can fail: a fast detector told not to look for tags
-// below 192 px (minmarkersize 0.1 at 1920) misses the 64 px ones AprilTag 3
-// finds, and compare() counts them.
+// below 192 px (minmarkersize 0.1 at 1920; it searches to 0.6 of that,
+// 115 px) misses the 64 px ones AprilTag 3 finds, and compare() counts them.
 TEST(AprilTagFast, RecallComparisonSeesMisses) {
     auto ours = aprilTag({"tracker.aruco.minmarkersize=0.1"});
     auto ref = aprilTag({"tracker.apriltag.detector=apriltag3", "tracker.apriltag.quaddecimate=1"});
