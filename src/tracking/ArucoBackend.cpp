@@ -415,7 +415,10 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
     // clipped by the border: 227 missed instead of 44... see
     // docs/tracking.md). Only the whole frame's search: the fast path's
     // regions are not clipped by the frame.
-    const bool framed = m_options.fast && minSidePx <= 0 && gray.type() == CV_8UC1;
+    // Not with detectinverted: white around a white-on-black marker's dark
+    // surround makes OpenCV lose it (measured: found unframed, lost framed).
+    const bool framed =
+        m_options.fast && minSidePx <= 0 && gray.type() == CV_8UC1 && !m_options.detectInverted;
     const cv::Mat& img = framed ? m_framed : gray;
     const cv::Point2f back = framed ? cv::Point2f(-kFrame, -kFrame) : cv::Point2f(0, 0);
     if (framed) {

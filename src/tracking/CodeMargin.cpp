@@ -74,7 +74,8 @@ CodeMargin margin(const cv::Mat& gray, const std::vector<cv::Point2f>& c,
                 const double w = H(2, 0) * u + H(2, 1) * v + H(2, 2);
                 const double px = (H(0, 0) * u + H(0, 1) * v + H(0, 2)) / w,
                              py = (H(1, 0) * u + H(1, 1) * v + H(1, 2)) / w;
-                if (px < 0 || py < 0 || px > gray.cols - 1 || py > gray.rows - 1)
+                // Written so that NaN (degenerate corners) counts as outside.
+                if (!(px >= 0 && py >= 0 && px <= gray.cols - 1 && py <= gray.rows - 1))
                     return false;
                 sum += sampleClamped(gray, static_cast<float>(px), static_cast<float>(py));
             }
@@ -134,9 +135,11 @@ CodeMargin margin(const cv::Mat& gray, const std::vector<cv::Point2f>& c,
                     const double ww = H(2, 0) * u + H(2, 1) * v + H(2, 2);
                     const double px = (H(0, 0) * u + H(0, 1) * v + H(0, 2)) / ww,
                                  py = (H(1, 0) * u + H(1, 1) * v + H(1, 2)) / ww;
+                    // NaN (degenerate corners) counts as outside.
                     inside =
                         inside && px >= 0 && py >= 0 && px <= gray.cols - 1 && py <= gray.rows - 1;
-                    sum += sampleClamped(gray, static_cast<float>(px), static_cast<float>(py));
+                    if (inside)
+                        sum += sampleClamped(gray, static_cast<float>(px), static_cast<float>(py));
                 }
             if (!inside)
                 continue;
@@ -211,7 +214,7 @@ CodeMargin arucoCodeMargin(const cv::Mat& gray, const std::vector<cv::Point2f>& 
                            const cv::aruco::Dictionary& dict, int id, int border,
                            bool alsoInverted) {
     CodeMargin q = margin(gray, corners, dict, id, border, false);
-    if (alsoInverted && q.margin < 0) {
+    if (alsoInverted && q.margin <= 0) { // 0 also when no black/white fit reads it
         const CodeMargin i = margin(gray, corners, dict, id, border, true);
         if (i.margin > q.margin)
             q = i;

@@ -140,6 +140,27 @@ TEST(DecisionMargin, BorderCellNearTheThresholdLowersTheMargin) {
     EXPECT_LT(kept[0].decisionMargin, 0.2f);
 }
 
+// tracker.aruco.detectinverted: a white-on-black marker reads as surely as
+// the printed one, so the default minimum keeps it.
+TEST(DecisionMargin, InvertedMarkerKeepsItsMargin) {
+    for (const char* dict : {"DICT_4X4_50", "DICT_6X6_250"}) {
+        // In a 640x480 frame (a VGA camera's): the fast search's scale is
+        // set for markers of 16 px and more there.
+        Painted p = drawn(dict, 7);
+        cv::Mat frame(480, 640, CV_8UC1, cv::Scalar(205));
+        p.img.copyTo(frame(cv::Rect(100, 60, p.img.cols, p.img.rows)));
+        cv::Mat inverted = 255 - frame;
+        std::vector<Detection> out;
+        findDetectorBackend("aruco")
+            .create(optionsFrom<TrackerOptions>({std::string("tracker.aruco.dictionary=") + dict,
+                                                 "tracker.aruco.detectinverted=true"}))
+            ->detect(inverted, 0, {0, 0}, out);
+        ASSERT_EQ(out.size(), 1u) << dict;
+        EXPECT_EQ(out[0].id, 7);
+        EXPECT_GT(out[0].decisionMargin, 0.9f) << dict;
+    }
+}
+
 std::string optionsError(const std::vector<std::string>& o) {
     try {
         optionsFrom<TrackerOptions>(o);
