@@ -16,6 +16,8 @@
 //   }
 #pragma once
 
+#include "PhaseSweep.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -402,22 +404,12 @@ public:
         case Condition::Clean:
         case Condition::MotionBlur:
             break;
-        case Condition::Noise4: {
-            cv::Mat n(img.size(), CV_16SC1);
-            cv::RNG rng(seed);
-            rng.fill(n, cv::RNG::NORMAL, 0, 4);
-            cv::Mat f;
-            img.convertTo(f, CV_16SC1);
-            f += n;
-            f.convertTo(img, CV_8UC1);
+        case Condition::Noise4:
+            sweep::addNoise(img, 4, seed);
             break;
-        }
-        case Condition::Jpeg75: {
-            std::vector<uchar> buf;
-            cv::imencode(".jpg", img, buf, {cv::IMWRITE_JPEG_QUALITY, 75});
-            img = cv::imdecode(buf, cv::IMREAD_GRAYSCALE);
+        case Condition::Jpeg75:
+            img = sweep::jpegRoundTrip(img, 75);
             break;
-        }
         }
         return img;
     }

@@ -21,6 +21,25 @@
 namespace te::sweep {
 
 enum class Condition { Clean, Blur1, Noise4, Jpeg75 };
+
+/// Gaussian noise of `sigma` grey levels from `seed`, saturated to 8 bits
+/// (the sweeps' noise condition; MovingSweep.hpp uses it too).
+inline void addNoise(cv::Mat& img, double sigma, unsigned seed) {
+    cv::Mat n(img.size(), CV_16SC1);
+    cv::RNG rng(seed);
+    rng.fill(n, cv::RNG::NORMAL, 0, sigma);
+    cv::Mat f;
+    img.convertTo(f, CV_16SC1);
+    f += n;
+    f.convertTo(img, CV_8UC1);
+}
+
+/// `img` encoded as JPEG at `quality` and decoded again (grey).
+inline cv::Mat jpegRoundTrip(const cv::Mat& img, int quality) {
+    std::vector<uchar> buf;
+    cv::imencode(".jpg", img, buf, {cv::IMWRITE_JPEG_QUALITY, quality});
+    return cv::imdecode(buf, cv::IMREAD_GRAYSCALE);
+}
 inline const char* name(Condition c) {
     switch (c) {
     case Condition::Clean:
@@ -182,22 +201,12 @@ inline cv::Mat render(const Layout& l, const std::vector<Placed>& markers, Condi
     case Condition::Blur1:
         cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
         break;
-    case Condition::Noise4: {
-        cv::Mat n(img.size(), CV_16SC1);
-        cv::RNG rng(seed);
-        rng.fill(n, cv::RNG::NORMAL, 0, 4);
-        cv::Mat f;
-        img.convertTo(f, CV_16SC1);
-        f += n;
-        f.convertTo(img, CV_8UC1);
+    case Condition::Noise4:
+        addNoise(img, 4, seed);
         break;
-    }
-    case Condition::Jpeg75: {
-        std::vector<uchar> buf;
-        cv::imencode(".jpg", img, buf, {cv::IMWRITE_JPEG_QUALITY, 75});
-        img = cv::imdecode(buf, cv::IMREAD_GRAYSCALE);
+    case Condition::Jpeg75:
+        img = jpegRoundTrip(img, 75);
         break;
-    }
     }
     return img;
 }
