@@ -83,7 +83,9 @@ namespace {
 class AprilTagFastDetector final : public MarkerDetector {
 public:
     explicit AprilTagFastDetector(const TrackerOptions& o)
-        : m_family(o.apriltag.family), m_aruco(aprilTagFastArucoOptions(o)) {}
+        : m_family(o.apriltag.family), m_aruco(aprilTagFastArucoOptions(o)) {
+        m_aruco.setWhitePad(kPad);
+    }
 
     void detect(const cv::Mat& gray, double minSidePx, cv::Point2f offset,
                 std::vector<Detection>& out) override {

@@ -31,6 +31,22 @@ float sample(const cv::Mat& g, float x, float y) {
 
 } // namespace
 
+bool isWhiteFrameOutline(const std::vector<cv::Point2f>& quad, const cv::Rect2f& content,
+                         float tolerance) {
+    if (content.empty() || quad.empty())
+        return false;
+    float x0 = quad[0].x, x1 = x0, y0 = quad[0].y, y1 = y0;
+    for (const auto& p : quad) {
+        x0 = std::min(x0, p.x);
+        x1 = std::max(x1, p.x);
+        y0 = std::min(y0, p.y);
+        y1 = std::max(y1, p.y);
+    }
+    const bool wide = x0 <= content.x + tolerance && x1 >= content.br().x - 1 - tolerance;
+    const bool tall = y0 <= content.y + tolerance && y1 >= content.br().y - 1 - tolerance;
+    return wide || tall;
+}
+
 bool refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& c, double range,
                    const EdgeCamera* camera, std::vector<cv::Point2f>& scratch) {
     if (c.size() != 4)
@@ -360,6 +376,9 @@ void ArucoBackend::secondLook(const cv::Mat& gray, const cv::aruco::DetectorPara
             continue;
         for (int k = 0; k < 4; ++k)
             c[k] = cv::Point2f((r[k].x + 0.5f) * sx - 0.5f, (r[k].y + 0.5f) * sy - 0.5f);
+        // The white frame's own outline (its corners a search pixel off).
+        if (isWhiteFrameOutline(c, m_content, 1.5f * std::max(sx, sy) + 1.0f))
+            continue;
         double minEdge = 1e9;
         for (int k = 0; k < 4; ++k)
             minEdge = std::min(minEdge, cv::norm(c[k] - c[(k + 1) % 4]));
@@ -442,13 +461,23 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
     m_rejected.clear();
     m_secondLookFound = 0;
     m_camera.offset = offset + back;
+    const float frame = static_cast<float>((framed ? kFrame : 0) + m_whitePad);
+    m_content = frame > 0 ? cv::Rect2f(frame, frame, static_cast<float>(img.cols) - 2 * frame,
+                                       static_cast<float>(img.rows) - 2 * frame)
+                          : cv::Rect2f();
     const bool second = m_options.secondLook && params->useAruco3Detection;
     if (second) {
         cv::aruco::detectMarkers(img, m_dictionary, m_corners, m_ids, params, m_rejected);
-        secondLook(img, *params, minSidePx > 0 ? minSidePx : m_options.minMarkerSize * maxDim);
     } else {
         cv::aruco::detectMarkers(img, m_dictionary, m_corners, m_ids, params);
     }
+    for (std::size_t i = m_ids.size(); i-- > 0;)
+        if (isWhiteFrameOutline(m_corners[i], m_content, 3.0f)) {
+            m_corners.erase(m_corners.begin() + static_cast<std::ptrdiff_t>(i));
+            m_ids.erase(m_ids.begin() + static_cast<std::ptrdiff_t>(i));
+        }
+    if (second)
+        secondLook(img, *params, minSidePx > 0 ? minSidePx : m_options.minMarkerSize * maxDim);
     refine(img, params->useAruco3Detection ? m_ownFast : m_ownFull);
     // OpenCV 4.6's AprilTag refinement keeps AprilTag's pixel convention
     // (centres at half-integers): its corners sit about +0.5 px off

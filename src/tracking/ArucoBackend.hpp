@@ -2,6 +2,7 @@
 // configured from ArucoOptions (dictionary, corner refinement, ArUco3 mode).
 #pragma once
 
+#include <algorithm>
 #include <opencv2/aruco.hpp>
 #include <thirdeye/tracking/MarkerDetector.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
@@ -26,6 +27,16 @@ struct EdgeCamera {
 /// corners when the fit is not possible or implausible. `scratch` is reused.
 bool refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& corners, double range,
                    const EdgeCamera* camera, std::vector<cv::Point2f>& scratch);
+
+/// Whether `quad` spans `content` edge to edge (within `tolerance` px) in x
+/// or in y. Inside white (the fast search's frame, the AprilTag detector's
+/// pad) the adaptive threshold outlines the whole image as one dark
+/// quadrilateral; read shrunk, as the second look reads a paper's outline,
+/// a grey image with a white blob inside passed as a marker (DICT_4X4_50
+/// id 17 on the moving sweep). No marker whose corners are all visible
+/// spans the image, so such quads are dropped. Empty `content`: false.
+bool isWhiteFrameOutline(const std::vector<cv::Point2f>& quad, const cv::Rect2f& content,
+                         float tolerance);
 
 /// Border bits for tracker.borderwidth = b / (n + 2b) around `dataBits` = n
 /// data bits per side (at least 1).
@@ -76,6 +87,10 @@ private:
     int m_secondLookFound = 0;       // markers the second look added (last frame)
     static constexpr int kFrame = 2; // px of white around the frame in fast mode
     cv::Mat m_framed;                // the frame inside them
+    int m_whitePad = 0;              // px of white the caller put around its images
+    // Where the caller's image lies in the searched one when it is framed or
+    // padded with white (else empty): see isWhiteFrameOutline().
+    cv::Rect2f m_content;
     void refine(const cv::Mat& gray, CornerRefinement method);
     void secondLook(const cv::Mat& gray, const cv::aruco::DetectorParameters& params,
                     double minSide);
@@ -85,6 +100,10 @@ public:
     /// Markers the second look (ArucoOptions::secondLook) added in the last
     /// detect() call: for tests and the benchmarks.
     int secondLookFound() const { return m_secondLookFound; }
+    /// The images given to detect() are already framed by px of white
+    /// (AprilTagFastDetector does that): the outline of what is inside is
+    /// never taken for a marker (isWhiteFrameOutline).
+    void setWhitePad(int px) { m_whitePad = std::max(0, px); }
 };
 
 /// tracker.aruco.dictionary = auto: probes the frames (DictionaryProbe.hpp)

@@ -8,6 +8,7 @@
 // rate with error correction raised is printed, not asserted. Also the
 // aruco backend's margin itself (src/tracking/CodeMargin.hpp) and its key.
 #include "MarkerFree.hpp"
+#include "MovingSweep.hpp"
 
 #include <SharedData.hpp>
 #include <gmock/gmock.h>
@@ -66,6 +67,48 @@ TEST(FalsePositive, NoIdsOnMarkerFreeImagesWithDefaults) {
     std::cout << "false ids on " << imgs.size() << " marker-free images: aruco with "
               << "errorcorrectionrate 1 (all dictionaries): " << raisedAruco
               << "; apriltag with maxhamming 2 (all families): " << raisedAprilTag << "\n";
+}
+
+// Inside the fast search's white frame the whole image is one dark quad; the
+// second look read it shrunk as a paper's outline, and a grey image with a
+// white sheet in it passed as DICT_4X4_50 id 17 (frame 16 of the moving
+// sweep's tilt video, seed 1: this marker). Nothing but the marker may be
+// found there, nor with the sheet elsewhere.
+// The same for the AprilTag fast detector, which pads with white itself.
+void expectOnlyTheMarker(const std::string& dict, const std::string& backend,
+                         const std::vector<std::string>& overrides) {
+    const cv::Size image(1920, 1080);
+    moving::Renderer renderer(dict, image);
+    auto det = findDetectorBackend(backend).create(optionsFrom<TrackerOptions>(overrides));
+    const std::array<cv::Point2f, 4> seen = {
+        cv::Point2f(1366.9f, 500.7f), {1346.8f, 642.7f}, {1082.8f, 634.7f}, {1055.1f, 492.1f}};
+    int markers = 0;
+    for (const cv::Point2f shift : {cv::Point2f(0, 0), {-700, -300}, {350, 300}, {-1000, 200}}) {
+        moving::State s;
+        s.id = 36;
+        for (int k = 0; k < 4; ++k)
+            s.corners[static_cast<std::size_t>(k)] = seen[static_cast<std::size_t>(k)] + shift;
+        s.fullyVisible = true;
+        const cv::Mat img = renderer.render({s}, moving::Condition::Clean, 1);
+        std::vector<Detection> out;
+        det->detect(img, 0, {0, 0}, out);
+        for (const Detection& d : out) {
+            const cv::Point2f c =
+                (d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]) * 0.25f;
+            const cv::Point2f t =
+                (s.corners[0] + s.corners[1] + s.corners[2] + s.corners[3]) * 0.25f;
+            EXPECT_TRUE(d.id == 36 && cv::norm(c - t) < 5)
+                << dict << ", shift " << shift << ": id " << d.id << " centred at " << c;
+            markers += d.id == 36;
+        }
+    }
+    EXPECT_EQ(markers, 4) << dict;
+}
+
+TEST(FalsePositive, WhiteFrameOutlineIsNoMarker) {
+    expectOnlyTheMarker("DICT_4X4_50", "aruco", {"tracker.aruco.dictionary=DICT_4X4_50"});
+    expectOnlyTheMarker("DICT_APRILTAG_36h11", "apriltag",
+                        {"tracker.backend=apriltag", "tracker.apriltag.family=tag36h11"});
 }
 
 // The aruco backend's decision margin (src/tracking/CodeMargin.hpp): a
