@@ -70,9 +70,16 @@ bool MarkerTracker::detect(const cv::Mat& gray, bool full) {
         m_detector->detect(gray(r.rect), r.minSide, cv::Point2f(r.rect.tl()), m_detections);
     // A marker of the previous frame not found near where it was (it moved
     // fast, grew, or was covered): search the whole frame now rather than
-    // lose it for a frame.
+    // lose it for a frame. The same for one lost in the last
+    // fullSearchInterval frames: its region is searched at the region's
+    // scale and grid, which on a blurred marker reads other frames than the
+    // whole frame's search, so the periodic full searches alone could all
+    // fall on frames where it cannot be read (bench_tracking_moving --seed
+    // 500: a 29-frame run). Searching whole until it is back or the
+    // interval has passed finds it in the first frame a full search can.
     for (const Track& t : m_tracks) {
-        if (t.lastSeen != m_frameCount - 1)
+        const std::int64_t age = m_frameCount - t.lastSeen;
+        if (age < 1 || age > std::max(1, m_options.video.fullSearchInterval))
             continue;
         bool found = false;
         for (const Detection& d : m_detections)
