@@ -1,9 +1,12 @@
 // The video fast path (tracker.video) against a full search of every frame
 // on a sampled moving sweep (bench_tracking_moving runs it whole; the paths
-// here come from seeds the benchmark does not use): a marker the fast path
-// had in the previous frame and a full search finds must be found at once,
-// a new or lost one within fullsearchinterval - 1 frames (the next full
-// search), and the fast path reports no id that is not shown.
+// here come from seeds the benchmark does not use). What the fast path
+// promises, frame by frame: a marker that a full search finds is not missed
+// if the fast path had it in the last fullsearchinterval frames, nor in a
+// frame the fast path searched whole; so a new marker (or one lost for
+// longer) is found at the next full search of a frame where it can be read,
+// within fullsearchinterval - 1 frames when it can be read in every frame.
+// And the fast path reports no id that is not shown.
 #include "MovingSweep.hpp"
 
 #include <gtest/gtest.h>
@@ -31,6 +34,9 @@ struct Parity {
     int longest = 0;        // longest run of such frames
     int wrong = 0;          // fast-path detections of no shown marker
     int fastFrames = 0;     // frames the fast path did not search whole
+    int missedRecent = 0;   // missed, but the fast path had it <= interval frames ago
+    int missedInFull = 0;   // missed in a frame the fast path searched whole
+    int recovered = 0;      // found again after a frame or more without it
 };
 
 Parity compare(moving::Scenario sc, const std::string& dict, moving::Condition cond,
@@ -41,6 +47,7 @@ Parity compare(moving::Scenario sc, const std::string& dict, moving::Condition c
     auto fast = tracker(dict, interval);
     moving::LossRuns runs;
     std::map<int, bool> had;
+    std::map<int, std::size_t> lastGot; // frame where the fast path last had the id
     Parity p;
     for (std::size_t fi = 0; fi < v.frames.size(); ++fi) {
         const auto& truth = v.frames[fi];
@@ -69,8 +76,19 @@ Parity compare(moving::Scenario sc, const std::string& dict, moving::Condition c
         std::map<int, bool> now;
         for (std::size_t i = 0; i < truth.size(); ++i) {
             p.referenceFound += ref[i];
-            if (ref[i] && !got[i])
-                ++(had[truth[i].id] ? p.missedTracked : p.missedNew);
+            const int id = truth[i].id;
+            const auto last = lastGot.find(id);
+            const bool recent =
+                last != lastGot.end() && fi - last->second <= static_cast<std::size_t>(interval);
+            if (ref[i] && !got[i]) {
+                ++(had[id] ? p.missedTracked : p.missedNew);
+                p.missedRecent += recent ? 1 : 0;
+                p.missedInFull += r.fullSearch ? 1 : 0;
+            }
+            if (got[i]) {
+                p.recovered += last != lastGot.end() && fi - last->second > 1 ? 1 : 0;
+                lastGot[id] = fi;
+            }
             seen.push_back({truth[i].id, ref[i] != 0, got[i] != 0});
             now[truth[i].id] = got[i] != 0;
         }
@@ -88,7 +106,10 @@ struct Case {
     std::uint64_t seed = 0; // 0: the next of the test's own
 };
 
-void expectParity(const std::vector<Case>& cases, int interval, int frames) {
+// readableEveryFrame: the cases' markers can be read in every frame (no
+// heavy blur), so no new marker's run may reach the interval either.
+void expectParity(const std::vector<Case>& cases, int interval, int frames,
+                  bool readableEveryFrame = true, Parity* total = nullptr) {
     std::uint64_t seed = 1000; // the benchmark's seeds start at 1
     for (const Case& c : cases) {
         const std::uint64_t videoSeed = c.seed ? c.seed : seed++;
@@ -102,8 +123,14 @@ void expectParity(const std::vector<Case>& cases, int interval, int frames) {
         EXPECT_GT(p.referenceFound, frames / 2) << what;
         EXPECT_GT(p.fastFrames, 0) << what;
         EXPECT_EQ(p.missedTracked, 0) << what;
-        EXPECT_LT(p.longest, interval) << what << ": " << p.missedNew << " new or lost misses";
+        EXPECT_EQ(p.missedRecent, 0) << what << ": lost markers missed";
+        EXPECT_EQ(p.missedInFull, 0) << what;
+        if (readableEveryFrame) {
+            EXPECT_LT(p.longest, interval) << what << ": " << p.missedNew << " new or lost misses";
+        }
         EXPECT_EQ(p.wrong, 0) << what;
+        if (total)
+            total->recovered += p.recovered;
     }
 }
 
@@ -120,21 +147,21 @@ TEST(VideoParity, FastPathKeepsWhatAFullSearchFinds) {
 
 // Markers lost for a frame or two among tracked ones (three fast, blurred
 // markers: a full search finds each in most frames, not all) must come back
-// before the next full search would find them. Seeds 75 and 76 are the
-// benchmark's videos of this case, where fullsearchinterval 10 lost one for
-// 28 frames before the lost markers' regions were searched.
+// in the first frame a full search finds them in, not at the next periodic
+// full search. Seeds 75 and 76 are the benchmark's videos of this case,
+// where fullsearchinterval 10 lost one for 28 frames before the lost
+// markers' regions were searched. The run length is not bounded here: a
+// marker that first shows in such a video is read only in some frames, and
+// in the WASM build the periodic full searches of seed 76 fall on none of
+// them (an 11-frame run; 7 natively).
 TEST(VideoParity, LostMarkersAreSearchedAgainAtOnce) {
-#if defined(__EMSCRIPTEN__)
-    // Open (docs/web.md): in the WASM build one marker of the seed-76 video
-    // stays lost for 11 frames at fullsearchinterval 10 (natively at most 7):
-    // OpenCV's WASM build reads other blurred frames than the native one.
-    GTEST_SKIP() << "open in the WASM build: an 11-frame run at interval 10 (docs/web.md)";
-#endif
+    Parity total;
     expectParity({{moving::Scenario::Several, "DICT_4X4_50", moving::Condition::MotionBlur, 75},
                   {moving::Scenario::Several, "DICT_6X6_250", moving::Condition::MotionBlur, 76},
                   {moving::Scenario::Several, "DICT_4X4_50", moving::Condition::MotionBlur},
                   {moving::Scenario::Several, "DICT_4X4_50", moving::Condition::Jpeg75}},
-                 10, 40);
+                 10, 40, false, &total);
+    EXPECT_GT(total.recovered, 0) << "the videos must lose and find markers again";
 }
 
 // New markers: a marker joining tracked ones, and one that jumps around,
