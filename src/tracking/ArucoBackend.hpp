@@ -33,8 +33,9 @@ bool refineByEdges(const cv::Mat& gray, std::vector<cv::Point2f>& corners, doubl
 /// pad) the adaptive threshold outlines the whole image as one dark
 /// quadrilateral; read shrunk, as the second look reads a paper's outline,
 /// a grey image with a white blob inside passed as a marker (DICT_4X4_50
-/// id 17 on the moving sweep). No marker whose corners are all visible
-/// spans the image, so such quads are dropped. Empty `content`: false.
+/// id 17 on the moving sweep). Such quads are dropped: each has corners
+/// within `tolerance` of two opposite edges, where OpenCV's default (3 px
+/// from the border) finds no marker either. Empty `content`: false.
 bool isWhiteFrameOutline(const std::vector<cv::Point2f>& quad, const cv::Rect2f& content,
                          float tolerance);
 
