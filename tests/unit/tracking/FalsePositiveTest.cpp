@@ -74,7 +74,6 @@ TEST(FalsePositive, NoIdsOnMarkerFreeImagesWithDefaults) {
 // white sheet in it passed as DICT_4X4_50 id 17 (frame 16 of the moving
 // sweep's tilt video, seed 1: this marker). Nothing but the marker may be
 // found there, nor with the sheet elsewhere.
-// The same for the AprilTag fast detector, which pads with white itself.
 void expectOnlyTheMarker(const std::string& dict, const std::string& backend,
                          const std::vector<std::string>& overrides) {
     const cv::Size image(1920, 1080);
@@ -105,6 +104,8 @@ void expectOnlyTheMarker(const std::string& dict, const std::string& backend,
     EXPECT_EQ(markers, 4) << dict;
 }
 
+// The aruco backend, and the AprilTag fast detector, which pads with white
+// itself.
 TEST(FalsePositive, WhiteFrameOutlineIsNoMarker) {
     expectOnlyTheMarker("DICT_4X4_50", "aruco", {"tracker.aruco.dictionary=DICT_4X4_50"});
     expectOnlyTheMarker("DICT_APRILTAG_36h11", "apriltag",
