@@ -35,13 +35,6 @@ struct Detector {
     std::vector<std::string> overrides;
 };
 
-std::string stringOption(int argc, char** argv, const char* flag, const std::string& fallback) {
-    for (int i = 1; i + 1 < argc; ++i)
-        if (std::string(argv[i]) == flag)
-            return argv[i + 1];
-    return fallback;
-}
-
 // Index of the reference detector (AprilTag 3 at decimate 1) and ours.
 constexpr std::size_t kOurs = 0, kRef = 1;
 
@@ -49,7 +42,7 @@ constexpr std::size_t kOurs = 0, kRef = 1;
 
 int main(int argc, char** argv) {
     const bool quick = bench::hasFlag(argc, argv, "--quick");
-    const std::string family = stringOption(argc, argv, "--family", "tag36h11");
+    const std::string family = bench::stringOption(argc, argv, "--family", "tag36h11");
     const int frames = bench::intOption(argc, argv, "--frames", quick ? 8 : 96);
     cv::setNumThreads(1);
     const std::string dict = MarkerFamily::byName(family).openCvDictionary();
@@ -80,7 +73,7 @@ int main(int argc, char** argv) {
                     sweep::Arrangement::Spaced, sweep::Arrangement::Adjacent,
                     sweep::Arrangement::Border, sweep::Arrangement::NarrowZone};
     // --arrangements spaced,adjacent,border,narrow: a subset (to split a run).
-    const std::string only = stringOption(argc, argv, "--arrangements", "");
+    const std::string only = bench::stringOption(argc, argv, "--arrangements", "");
     if (!only.empty()) {
         std::vector<sweep::Arrangement> picked;
         const std::pair<const char*, sweep::Arrangement> keys[] = {

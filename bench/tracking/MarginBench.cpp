@@ -39,15 +39,8 @@ namespace {
 
 using namespace te;
 
-std::string stringOption(int argc, char** argv, const char* flag, const std::string& fallback) {
-    for (int i = 1; i + 1 < argc; ++i)
-        if (std::string(argv[i]) == flag)
-            return argv[i + 1];
-    return fallback;
-}
-
 std::optional<std::filesystem::path> dataDir(int argc, char** argv) {
-    std::string d = stringOption(argc, argv, "--data", "");
+    std::string d = bench::stringOption(argc, argv, "--data", "");
     if (d.empty())
         if (const char* env = std::getenv("THIRDEYE_SHARED_DATA"))
             d = env;
@@ -243,7 +236,7 @@ double defaultThreshold(const std::string& backend, const std::string& set) {
 
 int main(int argc, char** argv) {
     const bool quick = bench::hasFlag(argc, argv, "--quick");
-    gWorst = static_cast<std::size_t>(std::stoi(stringOption(argc, argv, "--worst", "2")));
+    gWorst = static_cast<std::size_t>(std::stoi(bench::stringOption(argc, argv, "--worst", "2")));
     cv::setNumThreads(1);
     const auto data = dataDir(argc, argv);
     const auto free = markerfree::images(data);

@@ -22,11 +22,15 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
+#include <thirdeye/config/Binder.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
+#include <thirdeye/tracking/Tracker.hpp>
+#include <thirdeye/tracking/TrackerOptions.hpp>
 #include <vector>
 
 namespace te::moving {
@@ -492,5 +496,18 @@ private:
     };
     std::map<int, Run> m_runs;
 };
+
+/// The trackers the sweep compares: the default (a full search of every
+/// frame) for interval 0, else the video fast path with that
+/// fullsearchinterval; a 60 degree camera at 1920x1080.
+inline std::unique_ptr<Tracker> makeTracker(const std::string& dict, int interval) {
+    std::vector<std::string> o = {"tracker.aruco.dictionary=" + dict};
+    if (interval > 0) {
+        o.push_back("tracker.video.enabled=true");
+        o.push_back("tracker.video.fullsearchinterval=" + std::to_string(interval));
+    }
+    return te::makeTracker(optionsFrom<TrackerOptions>(o),
+                           CameraModel::fromFieldOfView(60, cv::Size(1920, 1080)));
+}
 
 } // namespace te::moving

@@ -77,22 +77,12 @@ constexpr int kFull = 0, kCv = 4, kDetectors = 5;
 const int kIntervals[3] = {10, 5, 30};
 const char* const kNames[kDetectors] = {"full", "fast 10", "fast 5", "fast 30", "OpenCV"};
 
-std::unique_ptr<Tracker> tracker(const std::string& dict, int interval) {
-    std::vector<std::string> o = {"tracker.aruco.dictionary=" + dict};
-    if (interval > 0) {
-        o.push_back("tracker.video.enabled=true");
-        o.push_back("tracker.video.fullsearchinterval=" + std::to_string(interval));
-    }
-    return makeTracker(optionsFrom<TrackerOptions>(o),
-                       CameraModel::fromFieldOfView(60, cv::Size(1920, 1080)));
-}
-
 Row runVideo(const moving::Video& v, moving::Condition cond, unsigned seed) {
     moving::Renderer renderer(v.dictionary, v.image);
     std::vector<std::unique_ptr<Tracker>> trackers;
-    trackers.push_back(tracker(v.dictionary, 0));
+    trackers.push_back(moving::makeTracker(v.dictionary, 0));
     for (int iv : kIntervals)
-        trackers.push_back(tracker(v.dictionary, iv));
+        trackers.push_back(moving::makeTracker(v.dictionary, iv));
     const auto cvDict = cv::aruco::getPredefinedDictionary(arucoDictionaryId(v.dictionary));
     const auto cvParams = cv::aruco::DetectorParameters::create();
     Row row;

@@ -41,13 +41,6 @@ struct Counts {
     std::vector<double> ms;  // per detector, summed
 };
 
-std::string stringOption(int argc, char** argv, const char* flag, const std::string& fallback) {
-    for (int i = 1; i + 1 < argc; ++i)
-        if (std::string(argv[i]) == flag)
-            return argv[i + 1];
-    return fallback;
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -55,7 +48,7 @@ int main(int argc, char** argv) {
     cv::setNumThreads(1);
     std::vector<std::string> dicts = {"DICT_4X4_50", "DICT_5X5_100", "DICT_6X6_250",
                                       "DICT_7X7_1000", "DICT_APRILTAG_36h11"};
-    const std::string only = stringOption(argc, argv, "--dict", "");
+    const std::string only = bench::stringOption(argc, argv, "--dict", "");
     if (!only.empty())
         dicts = {only};
     else if (quick)

@@ -166,4 +166,12 @@ inline int intOption(int argc, char** argv, const char* flag, int fallback) {
     return fallback;
 }
 
+inline std::string stringOption(int argc, char** argv, const char* flag,
+                                const std::string& fallback) {
+    for (int i = 1; i + 1 < argc; ++i)
+        if (std::string(argv[i]) == flag)
+            return argv[i + 1];
+    return fallback;
+}
+
 } // namespace te::bench

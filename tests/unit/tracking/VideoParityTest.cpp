@@ -17,16 +17,6 @@
 namespace te {
 namespace {
 
-std::unique_ptr<Tracker> tracker(const std::string& dict, int interval) {
-    std::vector<std::string> o = {"tracker.aruco.dictionary=" + dict};
-    if (interval > 0) {
-        o.push_back("tracker.video.enabled=true");
-        o.push_back("tracker.video.fullsearchinterval=" + std::to_string(interval));
-    }
-    return makeTracker(optionsFrom<TrackerOptions>(o),
-                       CameraModel::fromFieldOfView(60, cv::Size(1920, 1080)));
-}
-
 struct Parity {
     int referenceFound = 0; // marker-frames the full search found
     int missedTracked = 0;  // ... that the fast path had one frame before and missed
@@ -43,8 +33,8 @@ Parity compare(moving::Scenario sc, const std::string& dict, moving::Condition c
                std::uint64_t seed, int interval, int frames) {
     const moving::Video v = moving::makeVideo(sc, dict, frames, seed);
     moving::Renderer renderer(dict);
-    auto full = tracker(dict, 0);
-    auto fast = tracker(dict, interval);
+    auto full = moving::makeTracker(dict, 0);
+    auto fast = moving::makeTracker(dict, interval);
     moving::LossRuns runs;
     std::map<int, bool> had;
     std::map<int, std::size_t> lastGot; // frame where the fast path last had the id
