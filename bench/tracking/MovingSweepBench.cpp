@@ -44,6 +44,10 @@ struct Figures {
     double cpu = 0; // ms, summed
     // Against the full search (fast path) or nothing (others).
     int missTracked = 0, missUntracked = 0, longest = 0, longestMisses = 0;
+    // What the fast path promises frame by frame (both must be 0): misses of
+    // a marker it had in the last fullsearchinterval frames, and misses in a
+    // frame it searched whole.
+    int missRecent = 0, missInFull = 0;
     // Marker-frames OpenCV's default finds and this one misses.
     int cvOnly = 0;
     void add(const Figures& o) {
@@ -56,6 +60,8 @@ struct Figures {
         missUntracked += o.missUntracked;
         longest = std::max(longest, o.longest);
         longestMisses = std::max(longestMisses, o.longestMisses);
+        missRecent += o.missRecent;
+        missInFull += o.missInFull;
         cvOnly += o.cvOnly;
     }
 };
@@ -90,6 +96,10 @@ Row runVideo(const moving::Video& v, moving::Condition cond, unsigned seed) {
     std::vector<moving::LossRuns> runs(3);
     // Whether each fast path found marker id in the previous frame.
     std::vector<std::map<int, bool>> had(3);
+    // The frame where each fast path last found marker id, and whether it
+    // searched the whole of this frame.
+    std::vector<std::map<int, std::size_t>> lastGot(3);
+    std::vector<char> searchedWhole(kDetectors, 0);
     std::vector<std::vector<cv::Point2f>> corners;
     std::vector<int> ids;
     for (std::size_t fi = 0; fi < v.frames.size(); ++fi) {
@@ -118,6 +128,7 @@ Row runVideo(const moving::Video& v, moving::Condition cond, unsigned seed) {
                 const TrackingResult& r = trackers[static_cast<std::size_t>(d)]->track(frame);
                 fg.cpu += cpuMs() - t0;
                 fg.fullSearches += r.fullSearch ? 1 : 0;
+                searchedWhole[static_cast<std::size_t>(d)] = r.fullSearch ? 1 : 0;
                 for (const MarkerInfo& m : r.markers)
                     dets.push_back({m.id, m.corners});
             }
@@ -146,9 +157,17 @@ Row runVideo(const moving::Video& v, moving::Condition cond, unsigned seed) {
             for (std::size_t m = 0; m < truth.size(); ++m) {
                 const bool ref = found[kFull][m], fast = found[d][m];
                 seen.push_back({truth[m].id, ref, static_cast<bool>(fast)});
-                if (ref && !fast)
+                auto& last = lastGot[static_cast<std::size_t>(k)];
+                const auto it = last.find(truth[m].id);
+                if (ref && !fast) {
                     ++(had[static_cast<std::size_t>(k)][truth[m].id] ? fg.missTracked
                                                                      : fg.missUntracked);
+                    fg.missRecent += it != last.end() &&
+                                     fi - it->second <= static_cast<std::size_t>(kIntervals[k]);
+                    fg.missInFull += searchedWhole[d];
+                }
+                if (fast)
+                    last[truth[m].id] = fi;
                 now[truth[m].id] = fast;
             }
             had[static_cast<std::size_t>(k)] = now;
@@ -242,12 +261,15 @@ int main(int argc, char** argv) {
     for (int d = 1; d <= 3; ++d) {
         const Figures& f = total.f[static_cast<std::size_t>(d)];
         const int interval = kIntervals[d - 1];
-        std::printf("fullsearchinterval %d: %d missed while tracked, %d new or lost, longest run "
-                    "%d frames (goal <= %d; at most %d of a run's frames found by the full "
-                    "search), %d wrong ids; cpu %.2f ms/frame against full %.2f (%.1fx) and "
-                    "OpenCV %.2f (%.1fx)\n",
-                    interval, f.missTracked, f.missUntracked, f.longest, interval, f.longestMisses,
-                    f.wrong, f.cpu / f.frames, total.f[kFull].cpu / total.f[kFull].frames,
+        std::printf("fullsearchinterval %d: %d missed while tracked, %d new or lost (of them "
+                    "%d seen in the last %d frames and %d in frames searched whole: both must be "
+                    "0), longest run %d frames (under %d for markers a full search reads in "
+                    "every frame; at most %d of a run's frames found by the full search), %d "
+                    "wrong ids; cpu %.2f ms/frame against full %.2f (%.1fx) and OpenCV %.2f "
+                    "(%.1fx)\n",
+                    interval, f.missTracked, f.missUntracked, f.missRecent, interval, f.missInFull,
+                    f.longest, interval, f.longestMisses, f.wrong, f.cpu / f.frames,
+                    total.f[kFull].cpu / total.f[kFull].frames,
                     (total.f[kFull].cpu / total.f[kFull].frames) / (f.cpu / f.frames),
                     total.f[kCv].cpu / total.f[kCv].frames,
                     (total.f[kCv].cpu / total.f[kCv].frames) / (f.cpu / f.frames));
