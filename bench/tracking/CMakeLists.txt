@@ -34,7 +34,7 @@ if(THIRDEYE_BUILD_TESTS)
     -- $<TARGET_FILE:bench_tracking_phase> --quick)
   add_test(NAME bench_tracking_moving_quick COMMAND ${PROJECT_SOURCE_DIR}/tests/bench/expect-figures.sh
     "^fast motion / clean +[0-9]+ +[0-9]+ +[0-9]+ \\|"
-    "^fullsearchinterval 10: [0-9]+ missed while tracked, [0-9]+ new or lost, longest run [0-9]+ frames"
+    "^fullsearchinterval 10: [0-9]+ missed while tracked, [0-9]+ new or lost \\(of them [0-9]+ seen in the last 10 frames and [0-9]+ in frames searched whole: both must be 0\\), longest run [0-9]+ frames"
     -- $<TARGET_FILE:bench_tracking_moving> --quick)
   set_tests_properties(bench_tracking_speed_quick bench_tracking_accuracy_quick bench_tracking_phase_quick
     bench_tracking_moving_quick
