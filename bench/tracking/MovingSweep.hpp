@@ -497,6 +497,35 @@ private:
     std::map<int, Run> m_runs;
 };
 
+/// What the fast path promises frame by frame, counted per marker: it
+/// misses no marker that the reference (a full search) finds if it had the
+/// marker in the last `interval` frames, nor in a frame it searched whole.
+class PromiseCheck {
+public:
+    explicit PromiseCheck(int interval) : m_interval(static_cast<std::size_t>(interval)) {}
+    /// One marker of frame `frame`: whether each found it, and whether the
+    /// follower searched the whole frame.
+    void marker(int id, std::size_t frame, bool reference, bool follower, bool searchedWhole) {
+        const auto last = m_lastFound.find(id);
+        const bool known = last != m_lastFound.end();
+        if (reference && !follower) {
+            missedRecent += known && frame - last->second <= m_interval ? 1 : 0;
+            missedInFull += searchedWhole ? 1 : 0;
+        }
+        if (follower) {
+            recovered += known && frame - last->second > 1 ? 1 : 0;
+            m_lastFound[id] = frame;
+        }
+    }
+    int missedRecent = 0; ///< missed, though the follower had it <= interval frames ago
+    int missedInFull = 0; ///< missed in a frame the follower searched whole
+    int recovered = 0;    ///< found again after a frame or more without it
+
+private:
+    std::size_t m_interval;
+    std::map<int, std::size_t> m_lastFound; // frame where the follower last found the id
+};
+
 /// The trackers the sweep compares: the default (a full search of every
 /// frame) for interval 0, else the video fast path with that
 /// fullsearchinterval; a 60 degree camera at 1920x1080.

@@ -96,9 +96,10 @@ Row runVideo(const moving::Video& v, moving::Condition cond, unsigned seed) {
     std::vector<moving::LossRuns> runs(3);
     // Whether each fast path found marker id in the previous frame.
     std::vector<std::map<int, bool>> had(3);
-    // The frame where each fast path last found marker id, and whether it
-    // searched the whole of this frame.
-    std::vector<std::map<int, std::size_t>> lastGot(3);
+    std::vector<moving::PromiseCheck> promise;
+    for (int iv : kIntervals)
+        promise.emplace_back(iv);
+    // Whether each detector searched the whole of this frame.
     std::vector<char> searchedWhole(kDetectors, 0);
     std::vector<std::vector<cv::Point2f>> corners;
     std::vector<int> ids;
@@ -157,21 +158,17 @@ Row runVideo(const moving::Video& v, moving::Condition cond, unsigned seed) {
             for (std::size_t m = 0; m < truth.size(); ++m) {
                 const bool ref = found[kFull][m], fast = found[d][m];
                 seen.push_back({truth[m].id, ref, static_cast<bool>(fast)});
-                auto& last = lastGot[static_cast<std::size_t>(k)];
-                const auto it = last.find(truth[m].id);
-                if (ref && !fast) {
+                promise[static_cast<std::size_t>(k)].marker(truth[m].id, fi, ref, fast,
+                                                            searchedWhole[d] != 0);
+                if (ref && !fast)
                     ++(had[static_cast<std::size_t>(k)][truth[m].id] ? fg.missTracked
                                                                      : fg.missUntracked);
-                    fg.missRecent += it != last.end() &&
-                                     fi - it->second <= static_cast<std::size_t>(kIntervals[k]);
-                    fg.missInFull += searchedWhole[d];
-                }
-                if (fast)
-                    last[truth[m].id] = fi;
                 now[truth[m].id] = fast;
             }
             had[static_cast<std::size_t>(k)] = now;
             runs[static_cast<std::size_t>(k)].frame(seen);
+            fg.missRecent = promise[static_cast<std::size_t>(k)].missedRecent;
+            fg.missInFull = promise[static_cast<std::size_t>(k)].missedInFull;
             fg.longest = runs[static_cast<std::size_t>(k)].longest;
             fg.longestMisses = runs[static_cast<std::size_t>(k)].longestMisses;
         }

@@ -37,7 +37,7 @@ Parity compare(moving::Scenario sc, const std::string& dict, moving::Condition c
     auto fast = moving::makeTracker(dict, interval);
     moving::LossRuns runs;
     std::map<int, bool> had;
-    std::map<int, std::size_t> lastGot; // frame where the fast path last had the id
+    moving::PromiseCheck promise(interval);
     Parity p;
     for (std::size_t fi = 0; fi < v.frames.size(); ++fi) {
         const auto& truth = v.frames[fi];
@@ -66,19 +66,9 @@ Parity compare(moving::Scenario sc, const std::string& dict, moving::Condition c
         std::map<int, bool> now;
         for (std::size_t i = 0; i < truth.size(); ++i) {
             p.referenceFound += ref[i];
-            const int id = truth[i].id;
-            const auto last = lastGot.find(id);
-            const bool recent =
-                last != lastGot.end() && fi - last->second <= static_cast<std::size_t>(interval);
-            if (ref[i] && !got[i]) {
-                ++(had[id] ? p.missedTracked : p.missedNew);
-                p.missedRecent += recent ? 1 : 0;
-                p.missedInFull += r.fullSearch ? 1 : 0;
-            }
-            if (got[i]) {
-                p.recovered += last != lastGot.end() && fi - last->second > 1 ? 1 : 0;
-                lastGot[id] = fi;
-            }
+            promise.marker(truth[i].id, fi, ref[i] != 0, got[i] != 0, r.fullSearch);
+            if (ref[i] && !got[i])
+                ++(had[truth[i].id] ? p.missedTracked : p.missedNew);
             seen.push_back({truth[i].id, ref[i] != 0, got[i] != 0});
             now[truth[i].id] = got[i] != 0;
         }
@@ -86,6 +76,9 @@ Parity compare(moving::Scenario sc, const std::string& dict, moving::Condition c
         runs.frame(seen);
     }
     p.longest = runs.longest;
+    p.missedRecent = promise.missedRecent;
+    p.missedInFull = promise.missedInFull;
+    p.recovered = promise.recovered;
     return p;
 }
 
