@@ -50,6 +50,14 @@ try {
   console.log(`${o.variant} ${o.size}: tracking median ${run.stages.tracking.median_ms.toFixed(2)} ms; profile ${total.toFixed(0)} ms on the page thread${under ? ' under /' + o.under + '/' : ''}`);
   for (const [k, ms] of [...self].sort((a, b) => b[1] - a[1]).slice(0, Number(o.top)))
     console.log(`${ms.toFixed(1).padStart(9)} ms ${(100 * ms / total).toFixed(1).padStart(5)}%  ${k}`);
+  // Emscripten's JavaScript exceptions (-fexceptions) route every call that
+  // may throw out of a function with a cleanup through an invoke_* function
+  // in JavaScript and back: most wasm<->JS transitions inside track() are
+  // these (the rest: the clock), the price of catchable C++ exceptions.
+  const trampoline = /^(invoke_|js-to-wasm|wasm-to-js|stackSave|stackRestore|getWasmTableEntry|setThrew)/;
+  let via = 0;
+  for (const [k, ms] of self) if (trampoline.test(k)) via += ms;
+  console.log(`wasm<->JS transitions (invoke_*, js-to-wasm, wasm-to-js, stackSave/Restore, getWasmTableEntry): ${via.toFixed(1)} ms, ${(100 * via / total).toFixed(1)}%`);
 } finally {
   await close();
   await server.close();

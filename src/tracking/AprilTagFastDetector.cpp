@@ -13,7 +13,7 @@
 namespace te {
 
 namespace {
-constexpr double kSearchMargin = 0.6;
+constexpr double kSearchMargin = 0.7;
 // px of white around the frame (see detect()).
 constexpr int kPad = 8;
 } // namespace
@@ -59,12 +59,13 @@ ArucoOptions aprilTagFastArucoOptions(const TrackerOptions& o) {
     // length: searching to exactly minmarkersize loses every tag there at
     // that size, and tags turned 30-60 degrees below 1/sqrt(2) of it
     // (measured on the phase sweep, tag36h11 at 48 px at 1080p, 0-90 degrees
-    // in 5 degree steps: 33 of 152 missed at 0.8, 4 at 0.7, none at 0.65
-    // and 0.6, where AprilTag 3 at decimate 1 finds all). aruco3Scale now
-    // sets that gate from the turned contour, but 1.0 still lost 7 tags of
-    // 48 px turned 20-80 degrees, adjacent or on paper with a narrow quiet
-    // zone, that AprilTag 3 found, and 0.8 lost some of them; 0.6 none
-    // (bench_tracking_apriltag). It costs time: docs/tracking.md.
+    // in 5 degree steps: 33 of 152 missed at 0.8, before aruco3Scale set
+    // that gate from the turned contour). With the gate, 1.0 still lost 7
+    // tags of 48 px turned 20-80 degrees, adjacent or on paper with a narrow
+    // quiet zone, that AprilTag 3 found, and 0.8 lost 3 of them; 0.7 and 0.6
+    // none on the whole sweep (bench_tracking_apriltag). 0.7 searches an
+    // image 0.71 of the frame instead of 0.83: 0.82-0.88x the time
+    // (docs/tracking.md).
     if (a.minMarkerLengthRatio < 0)
         a.minMarkerSize *= kSearchMargin;
     // AprilTag's maxhamming h, in OpenCV's terms: identify() accepts
@@ -84,7 +85,7 @@ class AprilTagFastDetector final : public MarkerDetector {
 public:
     explicit AprilTagFastDetector(const TrackerOptions& o)
         : m_family(o.apriltag.family), m_aruco(aprilTagFastArucoOptions(o)) {
-        m_aruco.setWhitePad(kPad);
+        m_aruco.setMinFrame(kPad);
     }
 
     void detect(const cv::Mat& gray, double minSidePx, cv::Point2f offset,
@@ -104,10 +105,17 @@ public:
         // 32 of 672 missed that AprilTag 3 at decimate 1 found without it;
         // repeating the edge pixels instead still lost blurred ones, whose
         // edge row is dark; the copy's cost was lost in the noise of
-        // bench_tracking_speed).
+        // bench_tracking_speed). The whole frame's fast search frames it
+        // itself (with at least kPad px: one copy, not two); the rest here.
+        if (m_aruco.framesWhole(gray, minSidePx)) {
+            m_aruco.setWhitePad(0);
+            m_aruco.detect(gray, minSidePx, offset, out);
+            return;
+        }
         cv::copyMakeBorder(gray, m_padded, kPad, kPad, kPad, kPad, cv::BORDER_CONSTANT,
                            cv::Scalar(255));
         const auto pad = static_cast<float>(kPad);
+        m_aruco.setWhitePad(kPad);
         m_aruco.detect(m_padded, minSidePx, offset - cv::Point2f(pad, pad), out);
     }
     int idCount() const override { return m_aruco.idCount(); }

@@ -247,6 +247,45 @@ void aruco3Scale(cv::aruco::DetectorParameters& p, double minSide, double maxDim
     p.minDistanceToBorder = tc < minSide ? 0 : 3;
 }
 
+cv::Size aruco3SearchSize(const cv::aruco::DetectorParameters& p, cv::Size size) {
+    if (!p.useAruco3Detection)
+        return size;
+    // OpenCV 4.6's own arithmetic (float), so that the sizes agree exactly.
+    const float fxfy =
+        static_cast<float>(p.minSideLengthCanonicalImg) /
+        (static_cast<float>(p.minSideLengthCanonicalImg) +
+         static_cast<float>(std::max(size.width, size.height)) * p.minMarkerLengthRatioOriginalImg);
+    return {std::max(1, cvRound(fxfy * static_cast<float>(size.width))),
+            std::max(1, cvRound(fxfy * static_cast<float>(size.height)))};
+}
+
+int aruco3FrameWidth(int minFrame, cv::Size size, const cv::aruco::DetectorParameters& params,
+                     double minSide, int tauC) {
+    // A frame that puts the content half a search pixel off the search grid
+    // (2 px at 1280x720, where the search scale is 0.75) widened the
+    // accuracy sweep's tails: rotation p95 0.29 -> 0.40 deg, jitter 0.04 ->
+    // 0.06 mm; frames of 4 and 8 px (3 and 6 search px) gave 0.29 again, 6 px
+    // (4.5) 0.40 (bench_tracking_accuracy). OpenCV scales ArUco3's corners
+    // back by 1 / scale alone, so the sub-pixel phase of the grid shows.
+    cv::aruco::DetectorParameters p = params;
+    int best = minFrame;
+    double bestError = 1.0;
+    for (int f = minFrame; f <= minFrame + 15; ++f) {
+        const cv::Size framed(size.width + 2 * f, size.height + 2 * f);
+        if (minSide > 0)
+            aruco3Scale(p, minSide, std::max(framed.width, framed.height), tauC);
+        const cv::Size s = aruco3SearchSize(p, framed);
+        const double ex = f * static_cast<double>(s.width) / framed.width,
+                     ey = f * static_cast<double>(s.height) / framed.height;
+        const double error = std::max(std::abs(ex - std::round(ex)), std::abs(ey - std::round(ey)));
+        if (error < bestError - 1e-3) {
+            best = f;
+            bestError = error;
+        }
+    }
+    return best;
+}
+
 ArucoBackend::ArucoBackend(const ArucoOptions& options)
     : m_options(options), m_dictionary(arucoDictionary(options.dictionary)),
       m_params(arucoParameters(options)) {
@@ -362,13 +401,9 @@ bool ArucoBackend::decodeAt(const cv::Mat& gray, std::vector<cv::Point2f>& c, in
 void ArucoBackend::secondLook(const cv::Mat& gray, const cv::aruco::DetectorParameters& params,
                               double minSide) {
     // OpenCV 4.6 returns the ArUco3 rejects in the downscaled image's pixels.
-    const double fxfy = params.minSideLengthCanonicalImg /
-                        (params.minSideLengthCanonicalImg +
-                         std::max(gray.cols, gray.rows) * params.minMarkerLengthRatioOriginalImg);
-    const int sw = std::max(1, cvRound(gray.cols * fxfy)),
-              sh = std::max(1, cvRound(gray.rows * fxfy));
-    const float sx = static_cast<float>(gray.cols) / static_cast<float>(sw),
-                sy = static_cast<float>(gray.rows) / static_cast<float>(sh);
+    const cv::Size search = aruco3SearchSize(params, gray.size());
+    const float sx = static_cast<float>(gray.cols) / static_cast<float>(search.width),
+                sy = static_cast<float>(gray.rows) / static_cast<float>(search.height);
     const int cells = m_dictionary->markerSize + 2 * std::max(1, m_options.borderBits);
     std::vector<cv::Point2f> c(4);
     for (const auto& r : m_rejected) {
@@ -436,19 +471,24 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
     // regions are not clipped by the frame.
     // Not with detectinverted: white around a white-on-black marker's dark
     // surround makes OpenCV lose it (measured: found unframed, lost framed).
-    const bool framed =
-        m_options.fast && minSidePx <= 0 && gray.type() == CV_8UC1 && !m_options.detectInverted;
+    const bool framed = framesWhole(gray, minSidePx);
     const cv::Mat& img = framed ? m_framed : gray;
-    const cv::Point2f back = framed ? cv::Point2f(-kFrame, -kFrame) : cv::Point2f(0, 0);
+    const bool scaled = m_options.minMarkerLengthRatio < 0; // else the user's fixed ratio
+    m_frame = framed ? aruco3FrameWidth(m_minFrame, gray.size(), *m_params,
+                                        scaled ? m_options.minMarkerSize * maxDim : -1.0,
+                                        m_options.minSideLengthCanonical)
+                     : 0;
+    const auto frameF = static_cast<float>(m_frame);
+    const cv::Point2f back(-frameF, -frameF);
     if (framed) {
-        const cv::Size size(gray.cols + 2 * kFrame, gray.rows + 2 * kFrame);
+        const cv::Size size(gray.cols + 2 * m_frame, gray.rows + 2 * m_frame);
         if (m_framed.size() != size) {
             m_framed.create(size, CV_8UC1);
             m_framed.setTo(255);
         }
-        gray.copyTo(m_framed(cv::Rect(kFrame, kFrame, gray.cols, gray.rows)));
+        gray.copyTo(m_framed(cv::Rect(m_frame, m_frame, gray.cols, gray.rows)));
     }
-    if (m_options.fast && m_options.minMarkerLengthRatio < 0)
+    if (m_options.fast && scaled)
         aruco3Scale(*m_params, m_options.minMarkerSize * maxDim, std::max(img.cols, img.rows),
                     m_options.minSideLengthCanonical);
     if (minSidePx > 0) {
@@ -461,7 +501,7 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
     m_rejected.clear();
     m_secondLookFound = 0;
     m_camera.offset = offset + back;
-    const float frame = static_cast<float>((framed ? kFrame : 0) + m_whitePad);
+    const float frame = frameF + static_cast<float>(m_whitePad);
     m_content = frame > 0 ? cv::Rect2f(frame, frame, static_cast<float>(img.cols) - 2 * frame,
                                        static_cast<float>(img.rows) - 2 * frame)
                           : cv::Rect2f();
@@ -523,12 +563,16 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
         d.hamming = q.hamming;
         d.decisionMargin = q.margin;
         for (int k = 0; k < 4; ++k)
-            // In the searched image's pixels (framed: kFrame px of white
+            // In the searched image's pixels (framed: m_frame px of white
             // around the frame), the shift already applied above.
             d.corners[static_cast<std::size_t>(k)] =
                 m_corners[i][static_cast<std::size_t>(k)] + offset + back;
         out.push_back(d);
     }
+}
+
+bool ArucoBackend::framesWhole(const cv::Mat& gray, double minSidePx) const {
+    return m_options.fast && minSidePx <= 0 && gray.type() == CV_8UC1 && !m_options.detectInverted;
 }
 
 void ArucoBackend::checkBoard(const BoardDefinition& board) const {

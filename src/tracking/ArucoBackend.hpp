@@ -55,6 +55,18 @@ cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& optio
 /// also its minDistanceToBorder (0 when downscaled).
 void aruco3Scale(cv::aruco::DetectorParameters& params, double minSide, double maxDim, int tauC);
 
+/// The size of the image OpenCV 4.6's ArUco3 mode searches for a `size`
+/// input with `params` (1:1 when useAruco3Detection is off).
+cv::Size aruco3SearchSize(const cv::aruco::DetectorParameters& params, cv::Size size);
+
+/// The width of white to put around a `size` frame, at least `minFrame` px,
+/// such that the frame's pixel grid falls on whole pixels of ArUco3's search
+/// image, or as close as a frame of up to minFrame + 15 px allows. The
+/// search is `params`' with aruco3Scale(minSide, tauC) applied to the framed
+/// size, or `params`' as they are when minSide <= 0.
+int aruco3FrameWidth(int minFrame, cv::Size size, const cv::aruco::DetectorParameters& params,
+                     double minSide, int tauC);
+
 class ArucoBackend final : public MarkerDetector {
 public:
     explicit ArucoBackend(const ArucoOptions& options);
@@ -84,11 +96,12 @@ private:
     EdgeCamera m_camera;
     std::vector<cv::Point2f> m_edgePoints;
     std::vector<std::vector<cv::Point2f>> m_rejected;
-    cv::Mat m_canonical, m_binary;   // the second look's marker image
-    int m_secondLookFound = 0;       // markers the second look added (last frame)
-    static constexpr int kFrame = 2; // px of white around the frame in fast mode
-    cv::Mat m_framed;                // the frame inside them
-    int m_whitePad = 0;              // px of white the caller put around its images
+    cv::Mat m_canonical, m_binary; // the second look's marker image
+    int m_secondLookFound = 0;     // markers the second look added (last frame)
+    int m_minFrame = kMinFrame;    // px of white at least around the frame in fast mode
+    int m_frame = 0;               // the last call's: aruco3FrameWidth() of it, or 0
+    cv::Mat m_framed;              // the frame inside them
+    int m_whitePad = 0;            // px of white the caller put around its images
     // Where the caller's image lies in the searched one when it is framed or
     // padded with white (else empty): see isWhiteFrameOutline().
     cv::Rect2f m_content;
@@ -105,6 +118,13 @@ public:
     /// (AprilTagFastDetector does that): the outline of what is inside is
     /// never taken for a marker (isWhiteFrameOutline).
     void setWhitePad(int px) { m_whitePad = std::max(0, px); }
+    /// Whether detect() frames `gray` with white itself (the fast mode's
+    /// whole-frame search), with at least setMinFrame() px.
+    bool framesWhole(const cv::Mat& gray, double minSidePx) const;
+    /// The least white frame of the whole-frame search (kMinFrame by
+    /// default; the AprilTag detector wants a wider quiet zone).
+    void setMinFrame(int px) { m_minFrame = std::max(kMinFrame, px); }
+    static constexpr int kMinFrame = 2;
 };
 
 /// tracker.aruco.dictionary = auto: probes the frames (DictionaryProbe.hpp)

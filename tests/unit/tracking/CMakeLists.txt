@@ -1,8 +1,11 @@
 te_add_test(te_tracking_tests
   SOURCES ConventionTest.cpp CameraModelTest.cpp BoardTest.cpp PoseFilterTest.cpp PhotoTest.cpp
-          TrackerInputTest.cpp AccuracyTest.cpp DictionaryProbeTest.cpp
+          TrackerInputTest.cpp AccuracyTest.cpp DictionaryProbeTest.cpp SearchGridTest.cpp
   LIBS thirdeye::tracking thirdeye::input opencv_imgcodecs
   LABELS unit)
+# SearchGridTest checks the fast search's frame width, an internal of the
+# aruco backend (src/tracking/ArucoBackend.hpp).
+target_include_directories(te_tracking_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/tracking)
 
 # `thirdeye track` end to end: runs the built binary.
 if(TARGET thirdeye)
