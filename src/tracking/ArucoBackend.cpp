@@ -474,19 +474,19 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
     const bool framed = framesWhole(gray, minSidePx);
     const cv::Mat& img = framed ? m_framed : gray;
     const bool scaled = m_options.minMarkerLengthRatio < 0; // else the user's fixed ratio
-    m_frame = framed ? aruco3FrameWidth(m_minFrame, gray.size(), *m_params,
-                                        scaled ? m_options.minMarkerSize * maxDim : -1.0,
-                                        m_options.minSideLengthCanonical)
-                     : 0;
-    const auto frameF = static_cast<float>(m_frame);
+    const int frameW = framed ? aruco3FrameWidth(m_minFrame, gray.size(), *m_params,
+                                                 scaled ? m_options.minMarkerSize * maxDim : -1.0,
+                                                 m_options.minSideLengthCanonical)
+                              : 0;
+    const auto frameF = static_cast<float>(frameW);
     const cv::Point2f back(-frameF, -frameF);
     if (framed) {
-        const cv::Size size(gray.cols + 2 * m_frame, gray.rows + 2 * m_frame);
+        const cv::Size size(gray.cols + 2 * frameW, gray.rows + 2 * frameW);
         if (m_framed.size() != size) {
             m_framed.create(size, CV_8UC1);
             m_framed.setTo(255);
         }
-        gray.copyTo(m_framed(cv::Rect(m_frame, m_frame, gray.cols, gray.rows)));
+        gray.copyTo(m_framed(cv::Rect(frameW, frameW, gray.cols, gray.rows)));
     }
     if (m_options.fast && scaled)
         aruco3Scale(*m_params, m_options.minMarkerSize * maxDim, std::max(img.cols, img.rows),
@@ -563,7 +563,7 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
         d.hamming = q.hamming;
         d.decisionMargin = q.margin;
         for (int k = 0; k < 4; ++k)
-            // In the searched image's pixels (framed: m_frame px of white
+            // In the searched image's pixels (framed: frameW px of white
             // around the frame), the shift already applied above.
             d.corners[static_cast<std::size_t>(k)] =
                 m_corners[i][static_cast<std::size_t>(k)] + offset + back;

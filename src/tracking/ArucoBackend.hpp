@@ -99,7 +99,6 @@ private:
     cv::Mat m_canonical, m_binary; // the second look's marker image
     int m_secondLookFound = 0;     // markers the second look added (last frame)
     int m_minFrame = kMinFrame;    // px of white at least around the frame in fast mode
-    int m_frame = 0;               // the last call's: aruco3FrameWidth() of it, or 0
     cv::Mat m_framed;              // the frame inside them
     int m_whitePad = 0;            // px of white the caller put around its images
     // Where the caller's image lies in the searched one when it is framed or
