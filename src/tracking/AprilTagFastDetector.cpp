@@ -13,7 +13,7 @@
 namespace te {
 
 namespace {
-constexpr double kSearchMargin = 0.7;
+constexpr double kSearchMargin = 0.6;
 // px of white around the frame (see detect()).
 constexpr int kPad = 8;
 } // namespace
@@ -63,9 +63,10 @@ ArucoOptions aprilTagFastArucoOptions(const TrackerOptions& o) {
     // that gate from the turned contour). With the gate, 1.0 still lost 7
     // tags of 48 px turned 20-80 degrees, adjacent or on paper with a narrow
     // quiet zone, that AprilTag 3 found, and 0.8 lost 3 of them; 0.7 and 0.6
-    // none on the whole sweep (bench_tracking_apriltag). 0.7 searches an
-    // image 0.71 of the frame instead of 0.83: 0.82-0.88x the time
-    // (docs/tracking.md).
+    // none on the whole sweep (bench_tracking_apriltag). 0.7 took 0.82-0.88x
+    // the time, but at 3840x2160 (not in the sweep) it lost a 104 px tag on
+    // paper with a narrow quiet zone that AprilTag 3 and 0.6 found, so 0.6
+    // stays (docs/tracking.md).
     if (a.minMarkerLengthRatio < 0)
         a.minMarkerSize *= kSearchMargin;
     // AprilTag's maxhamming h, in OpenCV's terms: identify() accepts
