@@ -234,9 +234,9 @@ void aruco3Scale(cv::aruco::DetectorParameters& p, double minSide, double maxDim
     // smallest marker's contour turned 45 degrees, less 2 px for the
     // threshold and blur, and tau_i so that the scale stays tc / L
     // (measured on 1216 markers of 48 px at 1080p, tc = 24: tau_c 16 still
-    // found every one, tau_c 18 lost 192). A lower tau_c also makes OpenCV
-    // decode in a coarser pyramid level (the one where the side is still
-    // >= tau_c); the second look reads the candidates that fail there.
+    // found every one, tau_c 18 lost 192). OpenCV's own ArUco3 mode would
+    // then decode in a coarser pyramid level (the one where the side is
+    // still >= tau_c); search() decodes in the search image instead.
     const int gate = std::max(2, static_cast<int>(tc * std::sqrt(0.5)) - 2);
     p.minSideLengthCanonicalImg = gate;
     p.minMarkerLengthRatioOriginalImg =
@@ -265,8 +265,11 @@ int aruco3FrameWidth(int minFrame, cv::Size size, const cv::aruco::DetectorParam
     // (2 px at 1280x720, where the search scale is 0.75) widened the
     // accuracy sweep's tails: rotation p95 0.29 -> 0.40 deg, jitter 0.04 ->
     // 0.06 mm; frames of 4 and 8 px (3 and 6 search px) gave 0.29 again, 6 px
-    // (4.5) 0.40 (bench_tracking_accuracy). OpenCV scales ArUco3's corners
-    // back by 1 / scale alone, so the sub-pixel phase of the grid shows.
+    // (4.5) 0.40 (bench_tracking_accuracy). Measured with OpenCV's own
+    // ArUco3 mode, which scales the corners back by 1 / scale alone, so the
+    // sub-pixel phase of the grid showed; search() maps them with the
+    // pixel-centre convention, and the rule stays (whole search pixels keep
+    // the frame's grid on the search grid).
     cv::aruco::DetectorParameters p = params;
     int best = minFrame;
     double bestError = 1.0;
@@ -312,6 +315,7 @@ ArucoBackend::ArucoBackend(const ArucoOptions& options)
     if (options.fast)
         m_params->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
     m_roiParams->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
+    m_plainParams = cv::aruco::DetectorParameters::create();
 }
 
 void ArucoBackend::refine(const cv::Mat& gray, CornerRefinement method) {
@@ -387,20 +391,20 @@ bool ArucoBackend::decodeAt(const cv::Mat& gray, std::vector<cv::Point2f>& c, in
     return true;
 }
 
-// ArUco3's second look. OpenCV 4.6 decodes an ArUco3 candidate in the
-// smallest pyramid level where its side is still >= tau_c; with tau_c = 24 a
-// 4x4 marker is then decoded at 4-8 px per cell after two pyrDowns, and a
-// candidate whose corners are one downscaled pixel off fails there (seen: a
-// 102 px marker missed at every 4th x position). The candidates it rejects
-// are read again here at full resolution, from corners refined on the full
-// image — only where a candidate failed, so a frame without rejected
-// candidates costs nothing more. A candidate that is the outline of the
+// ArUco3's second look. The search decodes a candidate in the downscaled
+// image (OpenCV's own ArUco3 mode in the smallest pyramid level where its
+// side is still >= tau_c: a 4x4 marker at 4-8 px per cell after two
+// pyrDowns), and a candidate whose corners are one downscaled pixel off
+// fails there (seen: a 102 px marker missed at every 4th x position). The
+// candidates it rejects are read again here at full resolution, from corners
+// refined on the full image — only where a candidate failed, so a frame
+// without rejected candidates costs nothing more. A candidate that is the outline of the
 // marker's paper (a narrow quiet zone on a darker background: the paper's
 // edge is a second square just outside the black border, and OpenCV keeps
 // it) is also tried shrunk to where the black border would be.
 void ArucoBackend::secondLook(const cv::Mat& gray, const cv::aruco::DetectorParameters& params,
                               double minSide) {
-    // OpenCV 4.6 returns the ArUco3 rejects in the downscaled image's pixels.
+    // The rejects are in the downscaled image's pixels (search()).
     const cv::Size search = aruco3SearchSize(params, gray.size());
     const float sx = static_cast<float>(gray.cols) / static_cast<float>(search.width),
                 sy = static_cast<float>(gray.rows) / static_cast<float>(search.height);
@@ -458,6 +462,62 @@ void ArucoBackend::secondLook(const cv::Mat& gray, const cv::aruco::DetectorPara
     }
 }
 
+// ArUco3's search without OpenCV's decoding pyramid. OpenCV 4.6's ArUco3
+// mode builds a Gaussian pyramid of the whole image, decodes each candidate
+// in the coarsest level where it is still tau_c wide, and moves the corners
+// down the levels with cornerSubPix; ThirdEye then refines them by edges
+// and reads the failed candidates again at full resolution (the second
+// look). Here the image is downscaled with the same cv::resize call and
+// size (aruco3SearchSize) and searched with ArUco3 off and the same gate on
+// contour length (4 tau_c points, as a perimeter rate), so the candidates
+// are the same; they are decoded in the search image itself (as fine as
+// ArUco3's finest choice or finer) and mapped back with the pixel-centre
+// convention (OpenCV scales by 1 / scale alone). The pyramid was about an
+// eighth of detectMarkers' time (perf, bench_tracking_speed's tag36h11
+// frames).
+void ArucoBackend::search(const cv::Mat& img, const cv::Ptr<cv::aruco::DetectorParameters>& params,
+                          bool rejected) {
+    const cv::Mat* searched = &img;
+    cv::Ptr<cv::aruco::DetectorParameters> used = params;
+    const cv::Size s = aruco3SearchSize(*params, img.size());
+    if (params->useAruco3Detection) {
+        *m_plainParams = *params;
+        m_plainParams->useAruco3Detection = false;
+        m_plainParams->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
+        m_plainParams->minMarkerPerimeterRate =
+            (4.0 * std::max(1, params->minSideLengthCanonicalImg) + 0.5) /
+            std::max(s.width, s.height);
+        used = m_plainParams;
+        if (s != img.size()) {
+            cv::resize(img, m_search, s);
+            searched = &m_search;
+        }
+    }
+    if (rejected)
+        cv::aruco::detectMarkers(*searched, m_dictionary, m_corners, m_ids, used, m_rejected);
+    else
+        cv::aruco::detectMarkers(*searched, m_dictionary, m_corners, m_ids, used);
+    if (searched == &img)
+        return;
+    const float sx = static_cast<float>(img.cols) / static_cast<float>(s.width),
+                sy = static_cast<float>(img.rows) / static_cast<float>(s.height);
+    // As OpenCV does for a search scaled by about 1/2 or less, cornerSubPix
+    // on the full image (a 5x5 half-window above 1080 px, else 3x3; OpenCV
+    // also on the levels between) before the edges are fitted: edges fitted
+    // from the downscaled corners alone lost blurred markers
+    // (bench_tracking_moving, three fast markers with motion blur: 183
+    // marker-frames found by the full search, 196 with OpenCV's pyramid,
+    // 198 with this).
+    const bool subpix = std::lround(std::log2(std::max(sx, sy))) >= 1;
+    const int win = std::max(img.cols, img.rows) > 1080 ? 5 : 3;
+    for (auto& c : m_corners) {
+        for (auto& p : c)
+            p = cv::Point2f((p.x + 0.5f) * sx - 0.5f, (p.y + 0.5f) * sy - 0.5f);
+        if (subpix)
+            cv::cornerSubPix(img, c, cv::Size(win, win), cv::Size(-1, -1), m_subpixCriteria);
+    }
+}
+
 void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f offset,
                           std::vector<Detection>& out) {
     cv::Ptr<cv::aruco::DetectorParameters> params = m_params;
@@ -506,11 +566,7 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
                                        static_cast<float>(img.rows) - 2 * frame)
                           : cv::Rect2f();
     const bool second = m_options.secondLook && params->useAruco3Detection;
-    if (second) {
-        cv::aruco::detectMarkers(img, m_dictionary, m_corners, m_ids, params, m_rejected);
-    } else {
-        cv::aruco::detectMarkers(img, m_dictionary, m_corners, m_ids, params);
-    }
+    search(img, params, second);
     for (std::size_t i = m_ids.size(); i-- > 0;)
         if (isWhiteFrameOutline(m_corners[i], m_content, 3.0f)) {
             m_corners.erase(m_corners.begin() + static_cast<std::ptrdiff_t>(i));
@@ -707,8 +763,8 @@ void describeAruco(Binder& tracker, TrackerOptions& o) {
     ar.field("detectinverted", &a.detectInverted, "Also find inverted (white on black) markers");
     ar.field("secondlook", &a.secondLook,
              "ArUco3: read the candidates OpenCV rejects again at full resolution (markers "
-             "OpenCV 4.6 fails to decode in its pyramid, and markers on paper with a narrow "
-             "quiet zone); costs time only where a candidate was rejected");
+             "that fail to decode in the downscaled search image, and markers on paper with a "
+             "narrow quiet zone); costs time only where a candidate was rejected");
 
     if (!tracker.reading())
         return;

@@ -96,6 +96,8 @@ private:
     EdgeCamera m_camera;
     std::vector<cv::Point2f> m_edgePoints;
     std::vector<std::vector<cv::Point2f>> m_rejected;
+    cv::Ptr<cv::aruco::DetectorParameters> m_plainParams; // search(): ArUco3 off
+    cv::Mat m_search;                                     // search(): the downscaled image
     cv::Mat m_canonical, m_binary; // the second look's marker image
     int m_secondLookFound = 0;     // markers the second look added (last frame)
     int m_minFrame = kMinFrame;    // px of white at least around the frame in fast mode
@@ -104,6 +106,8 @@ private:
     // Where the caller's image lies in the searched one when it is framed or
     // padded with white (else empty): see isWhiteFrameOutline().
     cv::Rect2f m_content;
+    void search(const cv::Mat& img, const cv::Ptr<cv::aruco::DetectorParameters>& params,
+                bool rejected);
     void refine(const cv::Mat& gray, CornerRefinement method);
     void secondLook(const cv::Mat& gray, const cv::aruco::DetectorParameters& params,
                     double minSide);

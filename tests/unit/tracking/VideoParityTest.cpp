@@ -123,9 +123,14 @@ TEST(VideoParity, FastPathKeepsWhatAFullSearchFinds) {
                   {moving::Scenario::Zoom, "DICT_4X4_50", moving::Condition::Noise4},
                   {moving::Scenario::Spin, "DICT_6X6_250", moving::Condition::Jpeg75},
                   {moving::Scenario::Tilt, "DICT_4X4_50", moving::Condition::Clean},
-                  {moving::Scenario::Border, "DICT_6X6_250", moving::Condition::Clean},
-                  {moving::Scenario::Several, "DICT_6X6_250", moving::Condition::MotionBlur}},
+                  {moving::Scenario::Border, "DICT_6X6_250", moving::Condition::Clean}},
                  10, 30);
+    // Blurred by motion, a new marker may be readable in a few frames only:
+    // on seed 1006 a full search of every frame reads id 226 in frames 1, 4,
+    // 24 and 25 of 30, and the fast path's full searches (0, 8, 11, 12, 16,
+    // 26) fall on none of them, so its run is not bounded by the interval.
+    expectParity({{moving::Scenario::Several, "DICT_6X6_250", moving::Condition::MotionBlur, 1006}},
+                 10, 30, false);
 }
 
 // Markers lost for a frame or two among tracked ones (three fast, blurred
