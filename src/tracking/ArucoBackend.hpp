@@ -98,11 +98,11 @@ private:
     std::vector<std::vector<cv::Point2f>> m_rejected;
     cv::Ptr<cv::aruco::DetectorParameters> m_plainParams; // search(): ArUco3 off
     cv::Mat m_search;                                     // search(): the downscaled image
-    cv::Mat m_canonical, m_binary; // the second look's marker image
-    int m_secondLookFound = 0;     // markers the second look added (last frame)
-    int m_minFrame = kMinFrame;    // px of white at least around the frame in fast mode
-    cv::Mat m_framed;              // the frame inside them
-    int m_whitePad = 0;            // px of white the caller put around its images
+    cv::Mat m_canonical, m_binary;                        // the second look's marker image
+    int m_secondLookFound = 0;  // markers the second look added (last frame)
+    int m_minFrame = kMinFrame; // px of white at least around the frame in fast mode
+    cv::Mat m_framed;           // the frame inside them
+    int m_whitePad = 0;         // px of white the caller put around its images
     // Where the caller's image lies in the searched one when it is framed or
     // padded with white (else empty): see isWhiteFrameOutline().
     cv::Rect2f m_content;
