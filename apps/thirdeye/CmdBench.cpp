@@ -7,6 +7,7 @@
 #include <bench/BenchRunner.hpp>
 #include <bench/Progress.hpp>
 #include <bench/Report.hpp>
+#include <bench/TrackingCommon.hpp>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -57,15 +58,6 @@ std::vector<int> parseObjects(const std::string& s) {
     return out;
 }
 
-cv::Size parseSize(const std::string& s) {
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
-        w < 16 || h < 16 || w > 16384 || h > 16384)
-        throw Error("--size: '" + s + "' is not WIDTHxHEIGHT (16..16384 each), e.g. 1920x1080");
-    return {w, h};
-}
-
 int runBench(const BenchArgs& a) {
     bench::BenchOptions o;
     o.quick = a.quick;
@@ -83,7 +75,7 @@ int runBench(const BenchArgs& a) {
             throw Error("--case: give still, tracking, streaming or all");
     }
     // --quick: a few frames of everything, small, for CI and a first look.
-    o.size = !a.size.empty() ? parseSize(a.size) : a.quick ? cv::Size(640, 360) : o.size;
+    o.size = !a.size.empty() ? bench::parseSize(a.size) : a.quick ? cv::Size(640, 360) : o.size;
     // --seconds alone measures for that long (no frame cap).
     o.frames = a.frames >= 0 ? a.frames : a.seconds > 0 ? 0 : a.quick ? 3 : o.frames;
     o.warmup = a.warmup >= 0 ? a.warmup : a.quick ? 2 : o.warmup;

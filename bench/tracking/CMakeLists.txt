@@ -32,12 +32,16 @@ if(THIRDEYE_BUILD_TESTS)
     "^DICT_4X4_50 total: [0-9]+ markers; ThirdEye default: [0-9]+ missed"
     "^markers OpenCV's default finds and ThirdEye's default misses: [0-9]+"
     -- $<TARGET_FILE:bench_tracking_phase> --quick)
+  # A bad --size: exit status 2 and a message naming the option and the form.
+  add_test(NAME bench_tracking_phase_bad_size
+    COMMAND bash -c "out=$(\"$0\" --size 12x5 2>&1); rc=$?; echo \"$out\"; [[ $rc -eq 2 ]] && grep -q -- \"--size: '12x5' is not WIDTHxHEIGHT\" <<<\"$out\""
+            $<TARGET_FILE:bench_tracking_phase>)
   add_test(NAME bench_tracking_moving_quick COMMAND ${PROJECT_SOURCE_DIR}/tests/bench/expect-figures.sh
     "^fast motion / clean +[0-9]+ +[0-9]+ +[0-9]+ \\|"
     "^fullsearchinterval 10: [0-9]+ missed while tracked, [0-9]+ new or lost \\(of them [0-9]+ seen in the last 10 frames and [0-9]+ in frames searched whole: both must be 0\\), longest run [0-9]+ frames"
     -- $<TARGET_FILE:bench_tracking_moving> --quick)
   set_tests_properties(bench_tracking_speed_quick bench_tracking_accuracy_quick bench_tracking_phase_quick
-    bench_tracking_moving_quick
+    bench_tracking_phase_bad_size bench_tracking_moving_quick
     PROPERTIES LABELS bench TIMEOUT 300)
 endif()
 

@@ -11,11 +11,15 @@
 // OpenCV's default detectMarkers finds and ThirdEye's default misses (the
 // goal: none).
 //
-//   bench_tracking_phase [--quick] [--dict DICT_4X4_50]
+//   bench_tracking_phase [--quick] [--dict DICT_4X4_50] [--size 3840x2160]
+//
+// --size: another image size, the sides scaled with its larger side (so the
+// smallest is still the promised minmarkersize of it).
 #include "PhaseSweep.hpp"
 
 #include <bench/TrackingCommon.hpp>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -53,9 +57,18 @@ int main(int argc, char** argv) {
         dicts = {only};
     else if (quick)
         dicts = {"DICT_4X4_50", "DICT_6X6_250"};
-    const std::vector<double> sides =
+    cv::Size size;
+    try {
+        size = bench::parseSize(bench::stringOption(argc, argv, "--size", "1920x1080"));
+    } catch (const Error& e) {
+        std::fprintf(stderr, "bench_tracking_phase: %s\n", e.what());
+        return 2;
+    }
+    std::vector<double> sides =
         quick ? std::vector<double>{48, 102, 196}
               : std::vector<double>{48, 56, 64, 80, 102, 128, 160, 196, 256, 320, 420, 600};
+    for (double& s : sides)
+        s = std::round(s * std::max(size.width, size.height) / 1920.0);
     const std::vector<sweep::Condition> conditions =
         quick ? std::vector<sweep::Condition>{sweep::Condition::Clean, sweep::Condition::Jpeg75}
               : std::vector<sweep::Condition>{sweep::Condition::Clean, sweep::Condition::Blur1,
@@ -68,9 +81,9 @@ int main(int argc, char** argv) {
                     sweep::Arrangement::Border, sweep::Arrangement::NarrowZone};
     const int phases = 8; // per module along each axis
 
-    std::printf("pixel-phase sweep, 1920x1080, one thread; %zu dictionaries, sides %.0f-%.0f px, "
+    std::printf("pixel-phase sweep, %dx%d, one thread; %zu dictionaries, sides %.0f-%.0f px, "
                 "%d sub-module offsets per axis, rotations 0-90 deg step 5\n",
-                dicts.size(), sides.front(), sides.back(), phases);
+                size.width, size.height, dicts.size(), sides.front(), sides.back(), phases);
     std::map<std::string, Counts> total;
     int openCvOnlyAll = 0;
     for (const auto& dict : dicts) {
@@ -102,7 +115,7 @@ int main(int argc, char** argv) {
                 for (double side : sides) {
                     std::vector<cv::Point2d> offsets;
                     std::vector<double> angles;
-                    sweep::Layout l{dict, side, arr, {1920, 1080}};
+                    sweep::Layout l{dict, side, arr, size};
                     std::vector<std::vector<sweep::Placed>> batches;
                     const bool full = arr == sweep::Arrangement::Spaced && !quick;
                     // Axis-aligned: every offset pair.

@@ -10,6 +10,7 @@
 #include <opencv2/calib3d.hpp>
 #include <string>
 #include <thirdeye/config/Binder.hpp>
+#include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Stats.hpp>
 #include <thirdeye/input/SyntheticScene.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
@@ -172,6 +173,16 @@ inline std::string stringOption(int argc, char** argv, const char* flag,
         if (std::string(argv[i]) == flag)
             return argv[i + 1];
     return fallback;
+}
+
+/// "WIDTHxHEIGHT" (16..16384 each); throws Error naming `flag` otherwise.
+inline cv::Size parseSize(const std::string& s, const std::string& flag = "--size") {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+        w < 16 || h < 16 || w > 16384 || h > 16384)
+        throw Error(flag + ": '" + s + "' is not WIDTHxHEIGHT (16..16384 each), e.g. 1920x1080");
+    return {w, h};
 }
 
 } // namespace te::bench
