@@ -12,9 +12,12 @@
 // goal: none).
 //
 //   bench_tracking_phase [--quick] [--dict DICT_4X4_50] [--size 3840x2160]
+//                        [--set key=value]...
 //
 // --size: another image size, the sides scaled with its larger side (so the
-// smallest is still the promised minmarkersize of it).
+// smallest is still the promised minmarkersize of it). --set: a setting for
+// every ThirdEye detector of the sweep (what a change costs and recovers,
+// compared marker by marker with OpenCV's default on the same images).
 #include "PhaseSweep.hpp"
 
 #include <bench/TrackingCommon.hpp>
@@ -84,6 +87,9 @@ int main(int argc, char** argv) {
     std::printf("pixel-phase sweep, %dx%d, one thread; %zu dictionaries, sides %.0f-%.0f px, "
                 "%d sub-module offsets per axis, rotations 0-90 deg step 5\n",
                 size.width, size.height, dicts.size(), sides.front(), sides.back(), phases);
+    const std::vector<std::string> sets = bench::stringOptions(argc, argv, "--set");
+    for (const auto& s : sets)
+        std::printf("--set %s (every ThirdEye detector below)\n", s.c_str());
     std::map<std::string, Counts> total;
     int openCvOnlyAll = 0;
     for (const auto& dict : dicts) {
@@ -95,10 +101,18 @@ int main(int argc, char** argv) {
              {"tracker.aruco.dictionary=" + dict, "tracker.aruco.fast=false"}},
             {"OpenCV detectMarkers default", {}, true}};
         std::vector<std::unique_ptr<MarkerDetector>> te;
-        for (const auto& d : detectors)
-            te.push_back(d.opencv ? nullptr
-                                  : findDetectorBackend("aruco").create(
-                                        optionsFrom<TrackerOptions>(d.overrides)));
+        try {
+            for (const auto& d : detectors) {
+                std::vector<std::string> overrides = d.overrides;
+                overrides.insert(overrides.end(), sets.begin(), sets.end());
+                te.push_back(d.opencv ? nullptr
+                                      : findDetectorBackend("aruco").create(
+                                            optionsFrom<TrackerOptions>(overrides)));
+            }
+        } catch (const Error& e) {
+            std::fprintf(stderr, "bench_tracking_phase: --set: %s\n", e.what());
+            return 2;
+        }
         const auto cvDict = cv::aruco::getPredefinedDictionary(arucoDictionaryId(dict));
         const auto cvParams = cv::aruco::DetectorParameters::create();
 

@@ -69,6 +69,12 @@ ArucoOptions aprilTagFastArucoOptions(const TrackerOptions& o) {
     // stays (docs/tracking.md).
     if (a.minMarkerLengthRatio < 0)
         a.minMarkerSize *= kSearchMargin;
+    // One threshold window even where the search is not downscaled (the
+    // aruco backend uses OpenCV's three there, for OpenCV's recall): this
+    // detector's reference is AprilTag 3, and three windows made it as slow
+    // (1280x720 tag36h11 sweep frames: 9.5 ms per frame instead of 2.5).
+    if (a.adaptiveThreshWinSizeMin <= 0 && a.adaptiveThreshWinSizeMax <= 0)
+        a.adaptiveThreshWinSizeMin = a.adaptiveThreshWinSizeMax = kArucoFastWindow;
     // AprilTag's maxhamming h, in OpenCV's terms: identify() accepts
     // int(maxCorrectionBits * rate) bit errors, so h + 0.5 over the
     // dictionary's capability gives exactly h (capped by the capability).

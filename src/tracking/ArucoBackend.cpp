@@ -29,6 +29,11 @@ float sample(const cv::Mat& g, float x, float y) {
     return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x1]);
 }
 
+// Whether the user left the smallest and largest threshold window at auto (0).
+bool autoWindows(const ArucoOptions& o) {
+    return o.adaptiveThreshWinSizeMin <= 0 && o.adaptiveThreshWinSizeMax <= 0;
+}
+
 } // namespace
 
 bool isWhiteFrameOutline(const std::vector<cv::Point2f>& quad, const cv::Rect2f& content,
@@ -199,8 +204,9 @@ cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& o) {
     // Auto windows: the ArUco3 search image is scaled so that the smallest
     // marker is tau_c px wide, so one small window finds every marker edge
     // (measured on the synthetic sweep: no loss against three windows, about
-    // half the time); the full-resolution search keeps OpenCV's three.
-    const int autoMin = o.fast ? 7 : 3, autoMax = o.fast ? 7 : 23;
+    // half the time); the full-resolution search keeps OpenCV's three, and
+    // so does a fast search that is not downscaled (search()).
+    const int autoMin = o.fast ? kArucoFastWindow : 3, autoMax = o.fast ? kArucoFastWindow : 23;
     p->adaptiveThreshWinSizeMin =
         o.adaptiveThreshWinSizeMin > 0 ? o.adaptiveThreshWinSizeMin : autoMin;
     p->adaptiveThreshWinSizeMax =
@@ -491,6 +497,15 @@ void ArucoBackend::search(const cv::Mat& img, const cv::Ptr<cv::aruco::DetectorP
         if (s != img.size()) {
             cv::resize(img, m_search, s);
             searched = &m_search;
+        } else if (autoWindows(m_options)) {
+            // The smallest wanted marker is below tau_c, so the image is
+            // searched as it is and one 7 px window is not enough: at
+            // 640x480 (16 px markers, 1.8-2.7 px per cell) it lost 99
+            // DICT_4X4_50 and 261 DICT_7X7_1000 markers of the phase sweep
+            // that OpenCV's default found, 3 and 151 with OpenCV's windows
+            // (bench_tracking_phase --size 640x480; docs/tracking.md).
+            m_plainParams->adaptiveThreshWinSizeMin = 3;
+            m_plainParams->adaptiveThreshWinSizeMax = 23;
         }
     }
     if (rejected)
@@ -741,11 +756,13 @@ void describeAruco(Binder& tracker, TrackerOptions& o) {
         .range(0, 255)
         .unit("grey levels");
     ar.field("adaptivethreshwinsizemin", &a.adaptiveThreshWinSizeMin,
-             "Smallest adaptive threshold window; 0 = auto (fast: one 7 px window; else 3)")
+             "Smallest adaptive threshold window; 0 = auto (fast: one 7 px window where the "
+             "search image is downscaled; else 3)")
         .range(0, 255)
         .unit("px");
     ar.field("adaptivethreshwinsizemax", &a.adaptiveThreshWinSizeMax,
-             "Largest adaptive threshold window; 0 = auto (fast: 7; else 23)")
+             "Largest adaptive threshold window; 0 = auto (fast: 7 where the search image is "
+             "downscaled; else 23)")
         .range(0, 255)
         .unit("px");
     ar.field("adaptivethreshwinsizestep", &a.adaptiveThreshWinSizeStep,

@@ -46,6 +46,11 @@ int arucoBorderBits(double borderWidth, int dataBits);
 /// errorCorrectionRate, or the dictionary's safe default when it is -1.
 double arucoErrorCorrectionRate(const ArucoOptions& options);
 
+/// The fast search's one adaptive threshold window, px of the search image,
+/// where it is downscaled (auto windows; a search that is not downscaled
+/// uses OpenCV's three).
+constexpr int kArucoFastWindow = 7;
+
 /// The DetectorParameters that `options` describe (also used by the bench).
 cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& options);
 

@@ -175,6 +175,15 @@ inline std::string stringOption(int argc, char** argv, const char* flag,
     return fallback;
 }
 
+/// Every value given after `flag` (a repeatable option, e.g. --set k=v).
+inline std::vector<std::string> stringOptions(int argc, char** argv, const char* flag) {
+    std::vector<std::string> out;
+    for (int i = 1; i + 1 < argc; ++i)
+        if (std::string(argv[i]) == flag)
+            out.emplace_back(argv[++i]);
+    return out;
+}
+
 /// "WIDTHxHEIGHT" (16..16384 each); throws Error naming `flag` otherwise.
 inline cv::Size parseSize(const std::string& s, const std::string& flag = "--size") {
     int w = 0, h = 0;

@@ -173,11 +173,14 @@ Counts count(BenchCase c, bool pipeline, int frames) {
 
 // Allocations per frame the paths that still allocate may make: about 1.5x
 // what they make today (measured figure beside each), so a new allocation
-// per frame fails. Lower them as issue work removes allocations.
-constexpr double kSequentialStreamingBudget = 5000; // measured 3340 per frame
-constexpr double kPipelinedWorkerBudget = 5000;     // measured 3303 per frame
-constexpr double kSyntheticReadBudget = 800;        // measured 521 per frame
-constexpr double kTrackerBudget = 3700;             // measured 2464 per frame
+// per frame fails. Lower them as issue work removes allocations. The 640x360
+// frames here are too small for the fast search to downscale, so it
+// thresholds with OpenCV's three windows, and OpenCV's contour code
+// allocates per contour (one window: 3340, 3303 and 2464).
+constexpr double kSequentialStreamingBudget = 11000; // measured 7241 per frame
+constexpr double kPipelinedWorkerBudget = 11000;     // measured 7245 per frame
+constexpr double kSyntheticReadBudget = 800;         // measured 521-656 per frame
+constexpr double kTrackerBudget = 10000;             // measured 6591 per frame
 
 namespace {
 

@@ -76,9 +76,11 @@ std::vector<cv::Point2d> diagonalOffsets() {
 
 Tally sweepOnce(const std::string& dict, double side, sweep::Arrangement arr, sweep::Condition cond,
                 const std::vector<double>& angles,
-                const std::vector<cv::Point2d>& offsets = diagonalOffsets()) {
-    auto det = arucoDetector(dict);
-    sweep::Layout l{dict, side, arr, {1920, 1080}};
+                const std::vector<cv::Point2d>& offsets = diagonalOffsets(),
+                cv::Size image = {1920, 1080}, const std::vector<std::string>& more = {},
+                bool report = true) {
+    auto det = arucoDetector(dict, more);
+    sweep::Layout l{dict, side, arr, image};
     Tally t;
     unsigned seed = 1;
     for (const auto& batch : sweep::placements(l, offsets, angles)) {
@@ -105,10 +107,11 @@ Tally sweepOnce(const std::string& dict, double side, sweep::Arrangement arr, sw
             t.cvMissed += b[i] ? 0 : 1;
             if (b[i] && !a[i]) {
                 ++t.cvOnly;
-                ADD_FAILURE() << dict << " side " << side << " " << sweep::name(arr) << " "
-                              << sweep::name(cond) << ": missed at (" << batch[i].centre.x << ", "
-                              << batch[i].centre.y << ") turned " << batch[i].angle
-                              << " deg, which OpenCV's default finds";
+                if (report)
+                    ADD_FAILURE() << dict << " side " << side << " " << sweep::name(arr) << " "
+                                  << sweep::name(cond) << ": missed at (" << batch[i].centre.x
+                                  << ", " << batch[i].centre.y << ") turned " << batch[i].angle
+                                  << " deg, which OpenCV's default finds";
             }
         }
     }
@@ -180,6 +183,37 @@ TEST(PhaseSweep, SmallestPromisedSideHasNoMarkerOnlyOpenCvFinds) {
             everyFiveDegrees(), halfPhaseTurned());
     EXPECT_EQ(markers, 5280);
     EXPECT_EQ(cvOnly, 0) << "of " << markers << " markers";
+}
+
+// At 640x480 the smallest promised side is 16 px, below tau_c, so the fast
+// search is not downscaled; with its one 7 px window it lost 16-24 px
+// DICT_4X4_50 markers (2.7-4 px per cell) next to each other that OpenCV's
+// default found, and it now searches with OpenCV's windows there. The same
+// markers with the 7 px window forced show that the window is the cause
+// (measured: 0 of 1296 now, 34 with one window).
+// (Blurred ones are left out: there the decision margin drops some that
+// OpenCV's default reads, a separate trade-off, docs/tracking.md.)
+TEST(PhaseSweep, UndownscaledSearchHasNoMarkerOnlyOpenCvFinds) {
+    const cv::Size vga(640, 480);
+    int markers = 0, cvOnly = 0, cvOnlyOneWindow = 0;
+    for (double side : {16.0, 20.0, 24.0})
+        for (auto cond :
+             {sweep::Condition::Clean, sweep::Condition::Noise4, sweep::Condition::Jpeg75}) {
+            const Tally t = sweepOnce("DICT_4X4_50", side, sweep::Arrangement::Adjacent, cond,
+                                      everyFiveDegrees(), halfPhaseTurned(), vga);
+            markers += t.markers;
+            cvOnly += t.cvOnly;
+            EXPECT_EQ(t.wrong, 0);
+            cvOnlyOneWindow += sweepOnce("DICT_4X4_50", side, sweep::Arrangement::Adjacent, cond,
+                                         everyFiveDegrees(), halfPhaseTurned(), vga,
+                                         {"tracker.aruco.adaptivethreshwinsizemin=7",
+                                          "tracker.aruco.adaptivethreshwinsizemax=7"},
+                                         false)
+                                   .cvOnly;
+        }
+    EXPECT_EQ(cvOnly, 0) << "of " << markers << " markers (one 7 px window: " << cvOnlyOneWindow
+                         << ")";
+    EXPECT_GT(cvOnlyOneWindow, 0) << "the sweep no longer shows what one window loses";
 }
 
 // Open: markers a side / 6 apart, turned so that the gap between two black
