@@ -206,7 +206,8 @@ cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& o) {
     // (measured on the synthetic sweep: no loss against three windows, about
     // half the time); the full-resolution search keeps OpenCV's three, and
     // so does a fast search that is not downscaled (search()).
-    const int autoMin = o.fast ? kArucoFastWindow : 3, autoMax = o.fast ? kArucoFastWindow : 23;
+    const int autoMin = o.fast ? kArucoFastWindow : kOpenCvWindowMin,
+              autoMax = o.fast ? kArucoFastWindow : kOpenCvWindowMax;
     p->adaptiveThreshWinSizeMin =
         o.adaptiveThreshWinSizeMin > 0 ? o.adaptiveThreshWinSizeMin : autoMin;
     p->adaptiveThreshWinSizeMax =
@@ -504,8 +505,8 @@ void ArucoBackend::search(const cv::Mat& img, const cv::Ptr<cv::aruco::DetectorP
             // DICT_4X4_50 and 261 DICT_7X7_1000 markers of the phase sweep
             // that OpenCV's default found, 3 and 151 with OpenCV's windows
             // (bench_tracking_phase --size 640x480; docs/tracking.md).
-            m_plainParams->adaptiveThreshWinSizeMin = 3;
-            m_plainParams->adaptiveThreshWinSizeMax = 23;
+            m_plainParams->adaptiveThreshWinSizeMin = kOpenCvWindowMin;
+            m_plainParams->adaptiveThreshWinSizeMax = kOpenCvWindowMax;
         }
     }
     if (rejected)

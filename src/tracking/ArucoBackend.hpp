@@ -50,6 +50,8 @@ double arucoErrorCorrectionRate(const ArucoOptions& options);
 /// where it is downscaled (auto windows; a search that is not downscaled
 /// uses OpenCV's three).
 constexpr int kArucoFastWindow = 7;
+/// OpenCV's default threshold windows (3, 13, 23: step 10), px.
+constexpr int kOpenCvWindowMin = 3, kOpenCvWindowMax = 23;
 
 /// The DetectorParameters that `options` describe (also used by the bench).
 cv::Ptr<cv::aruco::DetectorParameters> arucoParameters(const ArucoOptions& options);
