@@ -71,8 +71,9 @@ ArucoOptions aprilTagFastArucoOptions(const TrackerOptions& o) {
         a.minMarkerSize *= kSearchMargin;
     // One threshold window even where the search is not downscaled (the
     // aruco backend uses OpenCV's three there, for OpenCV's recall): this
-    // detector's reference is AprilTag 3, and three windows made it as slow
-    // (1280x720 tag36h11 sweep frames: 9.5 ms per frame instead of 2.5).
+    // detector's reference is AprilTag 3, and three windows made it nearly as
+    // slow (1280x720 tag36h11 sweep frames: 12.2 ms per frame instead of 2.3;
+    // AprilTag 3 at decimate 2 13.5).
     if (a.adaptiveThreshWinSizeMin <= 0 && a.adaptiveThreshWinSizeMax <= 0)
         a.adaptiveThreshWinSizeMin = a.adaptiveThreshWinSizeMax = kArucoFastWindow;
     // AprilTag's maxhamming h, in OpenCV's terms: identify() accepts
