@@ -25,6 +25,7 @@ struct Spec {
     std::vector<BenchCase> cases{BenchCase::Still, BenchCase::Tracking, BenchCase::Streaming};
     std::vector<int> objects{1, 10, 100};
     int frames = 60, warmup = 5, width = 1280, height = 720;
+    std::string pixelFormat; // input.pixelformat; empty: the configuration's
 };
 
 int positive(const std::string& key, const std::string& v) {
@@ -66,9 +67,11 @@ Spec parseSpec(const std::string& text) {
             s.width = positive(key, value);
         } else if (key == "height") {
             s.height = positive(key, value);
+        } else if (key == "pixelformat") {
+            s.pixelFormat = value; // checked as input.pixelformat when the run starts
         } else if (key != "quick" && !key.empty()) {
             throw Error("bench: unknown setting '" + key +
-                        "'; use cases, objects, frames, warmup, width, height");
+                        "'; use cases, objects, frames, warmup, width, height, pixelformat");
         }
     }
     if (s.cases.empty() || s.objects.empty())
@@ -150,6 +153,8 @@ private:
         m_app->addOverride(std::string("app.pipeline=") + (r.pipelined ? "true" : "false"));
         m_app->addOverride("input.size.width=" + std::to_string(m_spec.width));
         m_app->addOverride("input.size.height=" + std::to_string(m_spec.height));
+        if (!m_spec.pixelFormat.empty())
+            m_app->addOverride("input.pixelformat=" + m_spec.pixelFormat);
         web::setTrackingThreads(false); // setup() tracks the first frame here
         m_app->setup();
         web::setTrackingThreads(r.pipelined);

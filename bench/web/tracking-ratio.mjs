@@ -30,6 +30,9 @@ const usage = `usage: node bench/web/tracking-ratio.mjs [options]
   --warmup N        frames before measuring (default 5)
   --objects N       cubes rendered (default 1; tracking does not depend on it)
   --rounds N        repetitions of every configuration (default 3)
+  --pixelformat F   input.pixelformat of the synthetic frames (default: the
+                    configuration's, bgr; gray is what the page's camera path
+                    hands the tracker, read back from the GPU)
   --timeout S       seconds a page run may take (default 600)
   --json FILE       also write the results as JSON`;
 
@@ -37,7 +40,7 @@ function parseArgs(argv) {
   const o = {
     site: 'out/web', native: 'build/release/apps/thirdeye/thirdeye',
     sizes: '1280x720,1920x1080', variants: 'simd-mt,plain', frames: 30, warmup: 5, objects: 1,
-    rounds: 3, timeout: 600, json: null,
+    rounds: 3, timeout: 600, json: null, pixelformat: '',
   };
   for (let i = 0; i < argv.length; ++i) {
     const key = argv[i].replace(/^--/, '');
@@ -79,7 +82,9 @@ function runNative(o, [w, h]) {
   try {
     execFileSync(o.native, ['bench', '--case', 'tracking', '--objects', String(o.objects),
       '--frames', String(o.frames), '--warmup', String(o.warmup), '--size', `${w}x${h}`,
-      '--no-pipeline', '--no-conversion', '--no-tracking', '--out', out], { stdio: ['ignore', 'ignore', 'pipe'] });
+      '--no-pipeline', '--no-conversion', '--no-tracking', '--out', out,
+      ...(o.pixelformat ? ['--set', `input.pixelformat=${o.pixelformat}`] : [])],
+    { stdio: ['ignore', 'ignore', 'pipe'] });
     return trackingOf(JSON.parse(readFileSync(join(out, 'bench.json'), 'utf8')), `native ${w}x${h}`);
   } finally {
     rmSync(out, { recursive: true, force: true });
@@ -87,9 +92,13 @@ function runNative(o, [w, h]) {
 }
 
 async function runPage(o, browser, base, variant, [w, h]) {
-  const spec = `cases=tracking&objects=${o.objects}&frames=${o.frames}&warmup=${o.warmup}&width=${w}&height=${h}`;
+  const spec = `cases=tracking&objects=${o.objects}&frames=${o.frames}&warmup=${o.warmup}&width=${w}&height=${h}` +
+    (o.pixelformat ? `&pixelformat=${o.pixelformat}` : '');
   const url = `${base}bench.html?variant=${variant}&autostart&spec=${encodeURIComponent(spec)}`;
   const { page, log } = await openPage(browser, url);
+  // Cleared when the run ends: a pending timer would keep node running for
+  // --timeout seconds after the results are printed.
+  let timer;
   try {
     const doc = await Promise.race([
       page.evaluate(async () => {
@@ -98,13 +107,16 @@ async function runPage(o, browser, base, variant, [w, h]) {
       }),
       page.waitForFunction(() => window.thirdeye?.error, { timeout: 0, polling: 200 })
         .then(async () => { throw new Error(await page.evaluate(() => window.thirdeye.error)); }),
-      new Promise((_, fail) => setTimeout(() => fail(new Error(`no result after ${o.timeout} s`)), o.timeout * 1000)),
+      new Promise((_, fail) => {
+        timer = setTimeout(() => fail(new Error(`no result after ${o.timeout} s`)), o.timeout * 1000);
+      }),
     ]);
     if (doc.variant !== variant) throw new Error(`asked for ${variant}, the page ran ${doc.variant} (is the server COOP/COEP?)`);
     return trackingOf(doc, `${variant} ${w}x${h}`);
   } catch (e) {
     throw new Error(`${variant} ${w}x${h}: ${e.message}\n  console: ${log.errors.join('\n  ') || '(no errors)'}`);
   } finally {
+    clearTimeout(timer);
     await page.close().catch(() => {});
   }
 }
@@ -175,7 +187,8 @@ async function main() {
   const size = siteSize(site);
   const version = execFileSync(o.native, ['--version'], { encoding: 'utf8' }).trim();
   console.log(`Tracking per frame (median of ${o.rounds} rounds of ${o.frames} frames each, ` +
-    `warmup ${o.warmup}; bench case "tracking", ${o.objects} object(s)); ${version}`);
+    `warmup ${o.warmup}; bench case "tracking", ${o.objects} object(s)` +
+    `${o.pixelformat ? `, input.pixelformat ${o.pixelformat}` : ''}); ${version}`);
   const head = ['size', 'native ms', ...o.variants.flatMap((v) => [`${v} ms`, `${v} ×`]), 'markers'];
   console.log('| ' + head.join(' | ') + ' |');
   console.log('|' + head.map(() => '---').join('|') + '|');
@@ -194,7 +207,8 @@ async function main() {
   }
   if (o.json) {
     writeFileSync(o.json, JSON.stringify({ format: 'thirdeye-web-tracking-ratio 1', native_version: version,
-      settings: { frames: o.frames, warmup: o.warmup, objects: o.objects, rounds: o.rounds },
+      settings: { frames: o.frames, warmup: o.warmup, objects: o.objects, rounds: o.rounds,
+        pixelformat: o.pixelformat || null },
       results, site: size }, null, 2) + '\n');
     console.log(`wrote ${o.json}`);
   }
