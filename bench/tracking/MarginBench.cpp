@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <opencv2/core/utility.hpp>
 #include <set>
@@ -56,6 +57,7 @@ std::size_t gWorst = 2; // --worst N: least certain true markers listed per set
 struct Sample {
     float margin;
     std::string where;
+    int hamming = 0; // bits corrected (the aruco backend's threshold depends on it)
 };
 
 struct Population {
@@ -130,9 +132,9 @@ void sweepTrue(const std::string& dict, const std::string& backend,
                                      cornerTolerance(dict, side)
                                  ? p.truth
                                  : p.misplaced)
-                                .push_back({d.decisionMargin, where});
+                                .push_back({d.decisionMargin, where, d.hamming});
                         else
-                            p.falseDefault.push_back({d.decisionMargin, where});
+                            p.falseDefault.push_back({d.decisionMargin, where, d.hamming});
                     }
                 }
             }
@@ -161,7 +163,8 @@ void sceneTrue(const std::string& dict, const std::string& backend,
             const MarkerTruth* t = nullptr;
             for (const auto& m : f.truth->markers)
                 t = m.id == d.id ? &m : t;
-            const Sample s{d.decisionMargin, "synthetic scene, frame " + std::to_string(i)};
+            const Sample s{d.decisionMargin, "synthetic scene, frame " + std::to_string(i),
+                           d.hamming};
             if (!t)
                 p.falseDefault.push_back(s);
             else if (cornerError(d.corners, t->corners) <=
@@ -178,7 +181,7 @@ void falseOn(const std::vector<std::pair<std::string, cv::Mat>>& imgs, const std
              const std::vector<std::string>& o, std::vector<Sample>& out) {
     for (const auto& [name, img] : imgs)
         for (const auto& d : detect(backend, o, img))
-            out.push_back({d.decisionMargin, name + ", id " + std::to_string(d.id)});
+            out.push_back({d.decisionMargin, name + ", id " + std::to_string(d.id), d.hamming});
 }
 
 float quantile(std::vector<Sample> v, double q) {
@@ -196,40 +199,54 @@ std::string fmt(float v) {
     return b;
 }
 
-void print(const std::string& set, const Population& p, double threshold) {
+// `threshold`: the default's smallest margin kept, by bits corrected.
+void print(const std::string& set, const Population& p,
+           const std::function<double(int)>& threshold) {
     auto below = [&](const std::vector<Sample>& v) {
         int n = 0;
         for (const auto& s : v)
-            n += s.margin < threshold ? 1 : 0;
+            n += s.margin < threshold(s.hamming) ? 1 : 0;
         return n;
     };
+    // The aruco backend's rare codes (no bit corrected here) need less.
+    char rareText[64] = "";
+    if (threshold(0) != threshold(1000))
+        std::snprintf(rareText, sizeof rareText, "; %.3g with no bit corrected", threshold(0));
+    const std::string rare = rareText;
     std::printf("%-22s true %5zu: min %s p1 %s p5 %s median %s | false %3zu: max %s | raised "
                 "%3zu: max %s | default %.3g: true lost %d, false kept %d, raised kept %d; "
-                "misplaced %zu (kept %d)\n",
+                "misplaced %zu (kept %d)%s\n",
                 set.c_str(), p.truth.size(), fmt(quantile(p.truth, 0)).c_str(),
                 fmt(quantile(p.truth, 0.01)).c_str(), fmt(quantile(p.truth, 0.05)).c_str(),
                 fmt(quantile(p.truth, 0.5)).c_str(), p.falseDefault.size(),
                 fmt(quantile(p.falseDefault, 1)).c_str(), p.falseRaised.size(),
-                fmt(quantile(p.falseRaised, 1)).c_str(), threshold, below(p.truth),
+                fmt(quantile(p.falseRaised, 1)).c_str(), threshold(1000), below(p.truth),
                 static_cast<int>(p.falseDefault.size()) - below(p.falseDefault),
                 static_cast<int>(p.falseRaised.size()) - below(p.falseRaised), p.misplaced.size(),
-                static_cast<int>(p.misplaced.size()) - below(p.misplaced));
+                static_cast<int>(p.misplaced.size()) - below(p.misplaced), rare.c_str());
     // The least certain true markers and the surest false ids, where they are.
     std::vector<Sample> t = p.truth, f = p.falseDefault;
     f.insert(f.end(), p.falseRaised.begin(), p.falseRaised.end());
     std::sort(t.begin(), t.end(), [](auto& a, auto& b) { return a.margin < b.margin; });
     std::sort(f.begin(), f.end(), [](auto& a, auto& b) { return a.margin > b.margin; });
     for (std::size_t i = 0; i < std::min<std::size_t>(gWorst, t.size()); ++i)
-        std::printf("    least certain true: %.3f (%s)\n", t[i].margin, t[i].where.c_str());
+        std::printf("    least certain true: %.3f, %d bits corrected (%s)\n", t[i].margin,
+                    t[i].hamming, t[i].where.c_str());
     for (std::size_t i = 0; i < std::min<std::size_t>(3, f.size()); ++i)
-        std::printf("    surest false:       %.3f (%s)\n", f[i].margin, f[i].where.c_str());
+        std::printf("    surest false:       %.3f, %d bits corrected (%s)\n", f[i].margin,
+                    f[i].hamming, f[i].where.c_str());
 }
 
-double defaultThreshold(const std::string& backend, const std::string& set) {
+// The aruco backend's threshold depends on the bits corrected
+// (arucoRequiredMargin: a rare code needs less); AprilTag's does not.
+std::function<double(int)> defaultThreshold(const std::string& backend, const std::string& set) {
     const auto o = backend == "aruco"
                        ? optionsFrom<TrackerOptions>({"tracker.aruco.dictionary=" + set})
                        : optionsFrom<TrackerOptions>({"tracker.apriltag.family=" + set});
-    return backend == "aruco" ? o.aruco.minDecisionMargin : aprilTagMinDecisionMargin(o.apriltag);
+    if (backend == "aruco")
+        return [a = o.aruco](int hamming) { return arucoRequiredMargin(a, hamming); };
+    const double t = aprilTagMinDecisionMargin(o.apriltag);
+    return [t](int) { return t; };
 }
 
 } // namespace
@@ -268,7 +285,8 @@ int main(int argc, char** argv) {
                     of.push_back(std::string("tracker.aruco.fast=") + fast);
                     for (const auto& d : detect("aruco", of, g))
                         (ids.count(d.id) ? p.truth : p.falseDefault)
-                            .push_back({d.decisionMargin, file + ", id " + std::to_string(d.id)});
+                            .push_back({d.decisionMargin, file + ", id " + std::to_string(d.id),
+                                        d.hamming});
                 }
             }
         }

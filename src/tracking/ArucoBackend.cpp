@@ -597,6 +597,20 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
     // contour are within 0.003 px). Move them back to OpenCV's convention.
     const float shift =
         params->cornerRefinementMethod == cv::aruco::CORNER_REFINE_APRILTAG ? -0.5f : 0.0f;
+    // A corner on the frame's edge may be where the frame cuts the marker,
+    // not its corner: a rare code read there with a low margin had one 10
+    // px off (DICT_6X6_250 at 140 px, 640x480), which the full margin drops.
+    const cv::Rect2f content = m_content.area() > 0 ? m_content
+                                                    : cv::Rect2f(0, 0, static_cast<float>(img.cols),
+                                                                 static_cast<float>(img.rows));
+    auto insideContent = [&](const std::vector<cv::Point2f>& quad) {
+        constexpr float kEdge = 2.0f;
+        return std::all_of(quad.begin(), quad.end(), [&](const cv::Point2f& p) {
+            return p.x >= content.x + kEdge && p.y >= content.y + kEdge &&
+                   p.x <= content.x + content.width - 1 - kEdge &&
+                   p.y <= content.y + content.height - 1 - kEdge;
+        });
+    };
     for (std::size_t i = 0; i < m_ids.size(); ++i) {
         Detection d;
         d.id = m_ids[i];
@@ -606,6 +620,8 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
         const int border = std::max(1, m_options.borderBits);
         CodeMargin q = arucoCodeMargin(img, m_corners[i], *m_dictionary, d.id, border,
                                        m_options.detectInverted);
+        const CodeMargin first = q;
+        const double need = requiredMargin(m_options, *m_dictionary, q.hamming);
         if (m_options.minDecisionMargin > 0 && q.margin < m_options.minDecisionMargin) {
             // Perhaps the outline of the marker's paper (a narrow quiet
             // zone) read as the marker: try where its black border would
@@ -628,9 +644,13 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
                 q = arucoCodeMargin(img, refined, *m_dictionary, d.id, border,
                                     m_options.detectInverted);
             }
-            if (q.margin < m_options.minDecisionMargin)
+            if (q.margin >= m_options.minDecisionMargin) {
+                m_corners[i] = refined;
+            } else if (first.margin >= need && insideContent(m_corners[i])) {
+                q = first; // a rare code read surely enough where it was found
+            } else {
                 continue;
-            m_corners[i] = refined;
+            }
         }
         d.hamming = q.hamming;
         d.decisionMargin = q.margin;

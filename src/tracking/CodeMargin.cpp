@@ -4,6 +4,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <thirdeye/config/Binder.hpp>
+#include <thirdeye/markers/Dictionary.hpp>
 #include <thirdeye/tracking/TrackerOptions.hpp>
 
 namespace te {
@@ -222,12 +223,46 @@ CodeMargin arucoCodeMargin(const cv::Mat& gray, const std::vector<cv::Point2f>& 
     return q;
 }
 
+double chanceOfCode(const cv::aruco::Dictionary& dict, int hamming, bool alsoInverted) {
+    const int n = dict.markerSize * dict.markerSize;
+    // Patterns within `hamming` bits of one code: sum of C(n, k), k <= hamming.
+    double within = 0, binomial = 1;
+    for (int k = 0; k <= std::min(hamming, n); ++k) {
+        within += binomial;
+        binomial = binomial * (n - k) / (k + 1);
+    }
+    const double codes = 4.0 * dict.bytesList.rows * (alsoInverted ? 2 : 1);
+    return std::min(1.0, codes * within / std::ldexp(1.0, n));
+}
+
+double requiredMargin(const ArucoOptions& o, const cv::aruco::Dictionary& dict, int hamming) {
+    // One in a million: a textured frame gives the decoder some hundred
+    // candidates, so a read this rare comes by chance about once in
+    // 10,000 such frames before the margin (which must still be above
+    // rareCodeMargin: every cell on its code's side) looks at it.
+    constexpr double kRareCode = 1e-6;
+    if (o.rareCodeMargin < o.minDecisionMargin &&
+        chanceOfCode(dict, std::max(0, hamming), o.detectInverted) < kRareCode)
+        return o.rareCodeMargin;
+    return o.minDecisionMargin;
+}
+
+double arucoRequiredMargin(const ArucoOptions& o, int hamming) {
+    return requiredMargin(o, *arucoDictionary(o.dictionary), hamming);
+}
+
 void describeArucoDecisionMargin(Binder& ar, ArucoOptions& a) {
     ar.field("mindecisionmargin", &a.minDecisionMargin,
              "Drop markers whose least certain cell or grid vertex is closer to the black/white "
              "threshold than this fraction of half the black-white contrast (1: every cell as "
              "dark or bright as the marker's levels; 0 keeps all; the default is chosen from "
              "bench_tracking_margin, docs/tracking.md)")
+        .range(0, 1);
+    ar.field("rarecodemargin", &a.rareCodeMargin,
+             "The decision margin that suffices instead when the code read is too rare to come "
+             "by chance (fewer than one in a million random bit patterns within its corrected "
+             "bits of a code: DICT_6X6_* and larger at 0-1 bits; blurred markers of 2-3 px per "
+             "cell read so); at most mindecisionmargin (docs/tracking.md)")
         .range(0, 1);
 }
 

@@ -44,7 +44,19 @@ CodeMargin arucoCodeMargin(const cv::Mat& gray, const std::vector<cv::Point2f>& 
                            const cv::aruco::Dictionary& dict, int id, int border,
                            bool alsoInverted = false);
 
-/// Declares tracker.aruco.mindecisionmargin in the aruco group `ar`.
+/// The chance that a random bit pattern (in any of its 4 rotations; either
+/// polarity when `alsoInverted`) lies within `hamming` bits of one of
+/// `dict`'s codes: how much a read with that many bits corrected says by
+/// itself (4X4_50 at 0 bits: 3e-3; 6X6_250: 1.5e-8; 7X7_1000: 7e-12).
+double chanceOfCode(const cv::aruco::Dictionary& dict, int hamming, bool alsoInverted);
+
+/// The margin a read of `dict` with `hamming` bits corrected needs:
+/// options.rareCodeMargin where its chance is below one in a million,
+/// else options.minDecisionMargin (the lower of the two).
+double requiredMargin(const ArucoOptions& options, const cv::aruco::Dictionary& dict, int hamming);
+
+/// Declares tracker.aruco.mindecisionmargin and rarecodemargin in the aruco
+/// group `ar`.
 void describeArucoDecisionMargin(Binder& ar, ArucoOptions& options);
 
 } // namespace te

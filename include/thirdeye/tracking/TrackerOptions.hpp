@@ -84,6 +84,12 @@ struct ArucoOptions {
     /// dropped (src/tracking/CodeMargin.hpp); 0: none. 0.25: measured by
     /// bench_tracking_margin, true markers >= 0.49, false ids <= 0.15.
     double minDecisionMargin = 0.25;
+    /// The margin a read needs instead when its code is too rare to come by
+    /// chance: fewer than one in a million random bit patterns lie within
+    /// its corrected bits of a code of the dictionary (te::chanceOfCode;
+    /// 6X6 and larger dictionaries at 0-1 corrected bits, 7X7 at 0-3).
+    /// Blurred markers of 2-3 px per cell read so, below minDecisionMargin.
+    double rareCodeMargin = 0.02;
     bool detectInverted = false; ///< also white-on-black markers
     /// ArUco3: the candidates detectMarkers rejects are read again at full
     /// resolution from edge-refined corners (ArucoBackend.cpp says why).
@@ -206,5 +212,10 @@ const std::vector<std::string>& aprilTagFamilyNames();
 /// The smallest decision margin the apriltag backend keeps for `options`
 /// (minDecisionMargin, or the family's default when it is -1).
 double aprilTagMinDecisionMargin(const AprilTagOptions& options);
+/// The smallest decision margin the aruco backend keeps of a read of
+/// options.dictionary with `hamming` bits corrected: minDecisionMargin, or
+/// rareCodeMargin where so few bits were corrected that the code is too
+/// rare to come by chance.
+double arucoRequiredMargin(const ArucoOptions& options, int hamming);
 
 } // namespace te

@@ -133,8 +133,8 @@ Painted drawn(const std::string& dict, int id) {
 }
 
 std::vector<Detection> arucoFinds(const cv::Mat& img, const std::string& dict,
-                                  const std::string& minMargin) {
-    std::vector<std::string> o = {"tracker.aruco.dictionary=" + dict};
+                                  const std::string& minMargin, std::vector<std::string> o = {}) {
+    o.push_back("tracker.aruco.dictionary=" + dict);
     if (!minMargin.empty())
         o.push_back("tracker.aruco.mindecisionmargin=" + minMargin);
     std::vector<Detection> out;
@@ -160,7 +160,15 @@ TEST(DecisionMargin, CleanMarkerIsSureAGreyCellIsNot) {
         ASSERT_EQ(kept.size(), 1u) << dict << ": with the minimum off";
         EXPECT_EQ(kept[0].id, 7);
         EXPECT_LT(kept[0].decisionMargin, 0.2f) << dict;
-        EXPECT_TRUE(arucoFinds(p.img, dict, "").empty()) << dict << ": with the default minimum";
+        EXPECT_EQ(kept[0].hamming, 0) << dict;
+        // A 4x4 code read with no bit corrected still comes by chance (3 in
+        // 1000 random patterns): the default minimum drops it. A 6x6 one
+        // does not (1.5e-8): tracker.aruco.rarecodemargin keeps it.
+        const bool rare = std::string(dict) == "DICT_6X6_250";
+        EXPECT_EQ(arucoFinds(p.img, dict, "").size(), rare ? 1u : 0u)
+            << dict << ": with the default minimum";
+        EXPECT_TRUE(arucoFinds(p.img, dict, "", {"tracker.aruco.rarecodemargin=0.25"}).empty())
+            << dict << ": with the full minimum for rare codes too";
         // Blur and noise lower the margin, but not to where it is dropped.
         Painted q = drawn(dict, 7);
         cv::GaussianBlur(q.img, q.img, cv::Size(0, 0), 1.5);
@@ -174,6 +182,28 @@ TEST(DecisionMargin, CleanMarkerIsSureAGreyCellIsNot) {
         ASSERT_EQ(degraded.size(), 1u) << dict << ": blurred and noisy";
         EXPECT_LT(degraded[0].decisionMargin, clean[0].decisionMargin) << dict;
     }
+}
+
+// The margin a read needs by the chance of its code (one in a million):
+// DICT_6X6_250 up to 1 bit corrected, DICT_7X7_1000 up to 3,
+// DICT_APRILTAG_36h11 none; 4x4 and 5x5 codes always need the full margin.
+TEST(DecisionMargin, RareCodesNeedLess) {
+    auto need = [](const std::string& dict, int hamming, std::vector<std::string> o = {}) {
+        o.push_back("tracker.aruco.dictionary=" + dict);
+        return arucoRequiredMargin(optionsFrom<TrackerOptions>(o).aruco, hamming);
+    };
+    EXPECT_DOUBLE_EQ(need("DICT_4X4_50", 0), 0.25);
+    EXPECT_DOUBLE_EQ(need("DICT_5X5_100", 0), 0.25);
+    EXPECT_DOUBLE_EQ(need("DICT_6X6_250", 0), 0.02);
+    EXPECT_DOUBLE_EQ(need("DICT_6X6_250", 1), 0.02);
+    EXPECT_DOUBLE_EQ(need("DICT_6X6_250", 2), 0.25);
+    EXPECT_DOUBLE_EQ(need("DICT_7X7_1000", 3), 0.02);
+    EXPECT_DOUBLE_EQ(need("DICT_7X7_1000", 4), 0.25);
+    EXPECT_DOUBLE_EQ(need("DICT_APRILTAG_36h11", 0), 0.02);
+    EXPECT_DOUBLE_EQ(need("DICT_APRILTAG_36h11", 1), 0.25);
+    // Never more than the minimum, and the user's value where it is lower.
+    EXPECT_DOUBLE_EQ(need("DICT_6X6_250", 0, {"tracker.aruco.mindecisionmargin=0.01"}), 0.01);
+    EXPECT_DOUBLE_EQ(need("DICT_6X6_250", 0, {"tracker.aruco.rarecodemargin=0.1"}), 0.1);
 }
 
 TEST(DecisionMargin, BorderCellNearTheThresholdLowersTheMargin) {
@@ -222,6 +252,8 @@ TEST(DecisionMargin, BadValuesAreRejectedNamingTheKey) {
     }
     EXPECT_THAT(optionsError({"tracker.aruco.mindecisionmargin=1.5"}),
                 HasSubstr("must be between 0 and 1"));
+    EXPECT_THAT(optionsError({"tracker.aruco.rarecodemargin=2"}),
+                HasSubstr("tracker.aruco.rarecodemargin"));
     EXPECT_THAT(optionsError({"tracker.apriltag.mindecisionmargin=-3"}),
                 HasSubstr("tracker.apriltag.mindecisionmargin"));
     EXPECT_THAT(optionsError({"tracker.apriltag.mindecisionmargin=-3"}),

@@ -216,6 +216,33 @@ TEST(PhaseSweep, UndownscaledSearchHasNoMarkerOnlyOpenCvFinds) {
     EXPECT_GT(cvOnlyOneWindow, 0) << "the sweep no longer shows what one window loses";
 }
 
+// Blurred (sigma 1) markers of 16-24 px at 640x480, 1.8-2.7 px per cell:
+// their least certain cell reads near the threshold, below the decision
+// margin (0.25) that false ids need, and OpenCV's default (no margin) reads
+// them. A DICT_7X7_1000 code read with 0-3 bits corrected is too rare to come
+// by chance, so tracker.aruco.rarecodemargin (0.02) suffices there
+// (measured here: 32 of 1152 only OpenCV finds, 279 with the full margin
+// for every read; bench_tracking_phase --size 640x480: 151 -> 36 of 18048).
+TEST(PhaseSweep, BlurredSmallCellsOfRareCodesAreRead) {
+    const cv::Size vga(640, 480);
+    int markers = 0, cvOnly = 0, cvOnlyFullMargin = 0;
+    for (double side : {16.0, 19.0, 21.0, 24.0})
+        for (auto arr : {sweep::Arrangement::Spaced, sweep::Arrangement::NarrowZone}) {
+            const Tally t = sweepOnce("DICT_7X7_1000", side, arr, sweep::Condition::Blur1,
+                                      everyFiveDegrees(), halfPhaseTurned(), vga, {}, false);
+            markers += t.markers;
+            cvOnly += t.cvOnly;
+            EXPECT_EQ(t.wrong, 0) << side;
+            cvOnlyFullMargin +=
+                sweepOnce("DICT_7X7_1000", side, arr, sweep::Condition::Blur1, everyFiveDegrees(),
+                          halfPhaseTurned(), vga, {"tracker.aruco.rarecodemargin=0.25"}, false)
+                    .cvOnly;
+        }
+    EXPECT_LT(4 * cvOnly, cvOnlyFullMargin)
+        << "of " << markers << " markers, " << cvOnly << " only OpenCV finds, " << cvOnlyFullMargin
+        << " with the full margin for every read";
+}
+
 // Open: markers a side / 6 apart, turned so that the gap between two black
 // borders is a pixel or two (or they overlap): in ArUco3's downscaled image
 // the gap closes, the merged contour is no quadrilateral and both are lost,
