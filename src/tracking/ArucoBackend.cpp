@@ -621,7 +621,6 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
         CodeMargin q = arucoCodeMargin(img, m_corners[i], *m_dictionary, d.id, border,
                                        m_options.detectInverted);
         const CodeMargin first = q;
-        const double need = requiredMargin(m_options, *m_dictionary, q.hamming);
         if (m_options.minDecisionMargin > 0 && q.margin < m_options.minDecisionMargin) {
             // Perhaps the outline of the marker's paper (a narrow quiet
             // zone) read as the marker: try where its black border would
@@ -646,8 +645,9 @@ void ArucoBackend::detect(const cv::Mat& gray, double minSidePx, cv::Point2f off
             }
             if (q.margin >= m_options.minDecisionMargin) {
                 m_corners[i] = refined;
-            } else if (first.margin >= need && insideContent(m_corners[i])) {
-                q = first; // a rare code read surely enough where it was found
+            } else if (first.margin >= requiredMargin(m_options, *m_dictionary, first.hamming) &&
+                       insideContent(m_corners[i])) {
+                q = first; // a rare code, read surely enough where it was found
             } else {
                 continue;
             }

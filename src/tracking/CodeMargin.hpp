@@ -12,7 +12,7 @@
 // error correction fixed: counted in `hamming`, left out of the minimum.
 //
 //   const te::CodeMargin q = te::arucoCodeMargin(gray, corners, *dict, id, 1);
-//   if (q.margin < options.minDecisionMargin) drop();
+//   if (q.margin < te::requiredMargin(options, *dict, q.hamming)) drop();
 #pragma once
 
 #include <array>

@@ -86,8 +86,9 @@ struct ArucoOptions {
     double minDecisionMargin = 0.25;
     /// The margin a read needs instead when its code is too rare to come by
     /// chance: fewer than one in a million random bit patterns lie within
-    /// its corrected bits of a code of the dictionary (te::chanceOfCode;
-    /// 6X6 and larger dictionaries at 0-1 corrected bits, 7X7 at 0-3).
+    /// its corrected bits of a code of the dictionary
+    /// (src/tracking/CodeMargin.hpp; 6X6 and larger dictionaries at 0-1
+    /// corrected bits, 7X7_1000 at 0-3). At most minDecisionMargin.
     /// Blurred markers of 2-3 px per cell read so, below minDecisionMargin.
     double rareCodeMargin = 0.02;
     bool detectInverted = false; ///< also white-on-black markers
