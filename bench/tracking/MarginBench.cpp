@@ -18,6 +18,11 @@
 // marker, no false id).
 //
 //   bench_tracking_margin [--quick] [--data ../shared/data] [--worst N]
+//                         [--size 640x480] [--dict DICT_7X7_1000]
+//
+// --size: the phase sweep's image size, its sides scaled with the larger
+// side (the photos, the scene and the marker-free images do not change);
+// --dict: that aruco dictionary only (the AprilTag families left out).
 #include "MarkerFree.hpp"
 #include "PhaseSweep.hpp"
 
@@ -66,6 +71,9 @@ struct Population {
     // cell (at least 1.5 px) off: e.g. the outline of the paper read as the
     // marker. Neither kept nor counted against the threshold.
     std::vector<Sample> misplaced;
+    // The default detector's own output on the phase sweep: right id and
+    // corners, corners more than the tolerance off, ids not there.
+    int defaultFound = 0, defaultMisplaced = 0, defaultWrong = 0;
 };
 
 // Largest corner distance between a detection and the truth.
@@ -81,9 +89,11 @@ double cornerTolerance(const std::string& dict, double side) {
 }
 
 // What one detector with these overrides (plus the threshold off) finds.
+// `thresholdOff`: with the margin threshold at 0 (else the default's).
 std::vector<Detection> detect(const std::string& backend, std::vector<std::string> o,
-                              const cv::Mat& img) {
-    o.push_back("tracker." + backend + ".mindecisionmargin=0");
+                              const cv::Mat& img, bool thresholdOff = true) {
+    if (thresholdOff)
+        o.push_back("tracker." + backend + ".mindecisionmargin=0");
     if (backend == "apriltag") {
         // AprilTag 3 itself: its margin (grey levels) is what
         // tracker.apriltag.mindecisionmargin filters; the fast detector's is
@@ -104,10 +114,14 @@ std::vector<Detection> detect(const std::string& backend, std::vector<std::strin
 }
 
 // The phase sweep of `dict`, read by `backend` with `o`.
+// `size`: the sweep's image size, the sides scaled with its larger side (as
+// bench_tracking_phase --size does).
 void sweepTrue(const std::string& dict, const std::string& backend,
-               const std::vector<std::string>& o, bool quick, Population& p) {
-    const std::vector<double> sides =
+               const std::vector<std::string>& o, bool quick, cv::Size size, Population& p) {
+    std::vector<double> sides =
         quick ? std::vector<double>{48, 102} : std::vector<double>{48, 56, 72, 102, 196};
+    for (double& s : sides)
+        s = std::round(s * std::max(size.width, size.height) / 1920.0);
     std::vector<double> angles;
     for (int a = 0; a < 90; a += quick ? 30 : 5)
         angles.push_back(a);
@@ -118,10 +132,23 @@ void sweepTrue(const std::string& dict, const std::string& backend,
         for (auto cond : {sweep::Condition::Clean, sweep::Condition::Blur1,
                           sweep::Condition::Noise4, sweep::Condition::Jpeg75})
             for (double side : sides) {
-                sweep::Layout l{dict, side, arr, {1920, 1080}};
+                sweep::Layout l{dict, side, arr, size};
                 unsigned seed = 1;
                 for (const auto& batch : sweep::placements(l, offsets, angles)) {
                     const cv::Mat img = sweep::render(l, batch, cond, seed++);
+                    // What the default itself keeps: its second try and
+                    // its guards are not in the count by threshold below.
+                    for (const auto& d : detect(backend, o, img, false)) {
+                        const int m = sweep::matchPlaced(batch, d.id, d.corners, side);
+                        if (m < 0)
+                            ++p.defaultWrong;
+                        else if (cornerError(d.corners,
+                                             batch[static_cast<std::size_t>(m)].corners) >
+                                 cornerTolerance(dict, side))
+                            ++p.defaultMisplaced;
+                        else
+                            ++p.defaultFound;
+                    }
                     for (const auto& d : detect(backend, o, img)) {
                         const std::string where = std::string("sweep ") + sweep::name(arr) + " " +
                                                   sweep::name(cond) + " " +
@@ -224,6 +251,8 @@ void print(const std::string& set, const Population& p,
                 static_cast<int>(p.falseDefault.size()) - below(p.falseDefault),
                 static_cast<int>(p.falseRaised.size()) - below(p.falseRaised), p.misplaced.size(),
                 static_cast<int>(p.misplaced.size()) - below(p.misplaced), rare.c_str());
+    std::printf("    the default itself on the sweep: %d found, %d with corners off, %d false\n",
+                p.defaultFound, p.defaultMisplaced, p.defaultWrong);
     // The least certain true markers and the surest false ids, where they are.
     std::vector<Sample> t = p.truth, f = p.falseDefault;
     f.insert(f.end(), p.falseRaised.begin(), p.falseRaised.end());
@@ -255,14 +284,25 @@ int main(int argc, char** argv) {
     const bool quick = bench::hasFlag(argc, argv, "--quick");
     gWorst = static_cast<std::size_t>(std::stoi(bench::stringOption(argc, argv, "--worst", "2")));
     cv::setNumThreads(1);
+    cv::Size size;
+    try {
+        size = bench::parseSize(bench::stringOption(argc, argv, "--size", "1920x1080"));
+    } catch (const Error& e) {
+        std::fprintf(stderr, "bench_tracking_margin: %s\n", e.what());
+        return 2;
+    }
+    const std::string only = bench::stringOption(argc, argv, "--dict", "");
     const auto data = dataDir(argc, argv);
     const auto free = markerfree::images(data);
-    std::printf("decision margins, threshold off; %zu marker-free images%s\n", free.size(),
-                data ? "" : " (no ../shared/data: photos left out)");
+    std::printf("decision margins, threshold off; %zu marker-free images%s; phase sweep %dx%d\n",
+                free.size(), data ? "" : " (no ../shared/data: photos left out)", size.width,
+                size.height);
 
     std::printf("\naruco backend: code margin (fraction of half the contrast)\n");
     std::vector<std::string> dicts = arucoDictionaryNames();
-    if (quick)
+    if (!only.empty())
+        dicts = {only};
+    else if (quick)
         dicts = {"DICT_4X4_50", "DICT_6X6_250"};
     for (const auto& dict : dicts) {
         Population p;
@@ -290,10 +330,12 @@ int main(int argc, char** argv) {
                 }
             }
         }
-        sweepTrue(dict, "aruco", o, quick, p);
+        sweepTrue(dict, "aruco", o, quick, size, p);
         sceneTrue(dict, "aruco", o, quick ? 8 : 40, p);
         print(dict, p, defaultThreshold("aruco", dict));
     }
+    if (!only.empty())
+        return 0;
 
     std::printf("\napriltag backend: AprilTag's decision margin (grey levels)\n");
     std::vector<std::string> fams = aprilTagFamilyNames();
@@ -308,7 +350,7 @@ int main(int argc, char** argv) {
         falseOn(free, "apriltag", raised, p.falseRaised);
         const std::string dict = MarkerFamily::byName(fam).openCvDictionary();
         if (!dict.empty()) {
-            sweepTrue(dict, "apriltag", o, quick, p);
+            sweepTrue(dict, "apriltag", o, quick, size, p);
             sceneTrue(dict, "apriltag", o, quick ? 8 : 40, p);
         }
         print(fam, p, defaultThreshold("apriltag", fam));
