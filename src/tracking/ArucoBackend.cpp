@@ -474,7 +474,7 @@ void ArucoBackend::secondLook(const cv::Mat& gray, const cv::aruco::DetectorPara
 // in the coarsest level where it is still tau_c wide, and moves the corners
 // down the levels with cornerSubPix; ThirdEye then refines them by edges
 // and reads the failed candidates again at full resolution (the second
-// look). Here the image is downscaled with the same cv::resize call and
+// look). Here the image is downscaled as cv::resize does (LinearResize) and
 // size (aruco3SearchSize) and searched with ArUco3 off and the same gate on
 // contour length (4 tau_c points, as a perimeter rate), so the candidates
 // are the same; they are decoded in the search image itself (as fine as
@@ -496,7 +496,7 @@ void ArucoBackend::search(const cv::Mat& img, const cv::Ptr<cv::aruco::DetectorP
             std::max(s.width, s.height);
         used = m_plainParams;
         if (s != img.size()) {
-            cv::resize(img, m_search, s);
+            m_resize(img, m_search, s);
             searched = &m_search;
         } else if (autoWindows(m_options)) {
             // The smallest wanted marker is below tau_c, so the image is

@@ -2,6 +2,8 @@
 // configured from ArucoOptions (dictionary, corner refinement, ArUco3 mode).
 #pragma once
 
+#include "SearchResize.hpp"
+
 #include <algorithm>
 #include <opencv2/aruco.hpp>
 #include <thirdeye/tracking/MarkerDetector.hpp>
@@ -105,6 +107,7 @@ private:
     std::vector<std::vector<cv::Point2f>> m_rejected;
     cv::Ptr<cv::aruco::DetectorParameters> m_plainParams; // search(): ArUco3 off
     cv::Mat m_search;                                     // search(): the downscaled image
+    LinearResize m_resize;                                // search(): makes m_search
     cv::Mat m_canonical, m_binary;                        // the second look's marker image
     int m_secondLookFound = 0;  // markers the second look added (last frame)
     int m_minFrame = kMinFrame; // px of white at least around the frame in fast mode

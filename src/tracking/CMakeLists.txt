@@ -9,7 +9,7 @@ macro(te_detector_backend name)
   string(APPEND _te_backend_list "TE_DETECTOR_BACKEND(${name})\n")
 endmacro()
 
-te_detector_backend(aruco ArucoBackend.cpp CodeMargin.cpp)
+te_detector_backend(aruco ArucoBackend.cpp CodeMargin.cpp SearchResize.cpp)
 te_detector_backend(apriltag AprilTagBackend.cpp AprilTagFastDetector.cpp)
 
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/DetectorBackends.inc CONTENT "${_te_backend_list}")

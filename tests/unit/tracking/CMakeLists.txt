@@ -1,10 +1,11 @@
 te_add_test(te_tracking_tests
   SOURCES ConventionTest.cpp CameraModelTest.cpp BoardTest.cpp PoseFilterTest.cpp PhotoTest.cpp
           TrackerInputTest.cpp AccuracyTest.cpp DictionaryProbeTest.cpp SearchGridTest.cpp
+          SearchResizeTest.cpp
   LIBS thirdeye::tracking thirdeye::input opencv_imgcodecs
   LABELS unit)
-# SearchGridTest checks the fast search's frame width, an internal of the
-# aruco backend (src/tracking/ArucoBackend.hpp).
+# SearchGridTest and SearchResizeTest check internals of the aruco backend
+# (the fast search's frame width and its downscale, src/tracking).
 target_include_directories(te_tracking_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/tracking)
 
 # `thirdeye track` end to end: runs the built binary.
