@@ -3,6 +3,7 @@
 // maths, so it equals the reference exactly.
 #include "ColorMath.hpp"
 #include "ConvertKernels.hpp"
+#include "ConvertWasm.hpp"
 #include "Encode.hpp"
 #include "Planes.hpp"
 
@@ -173,7 +174,11 @@ void packedRow(const std::uint8_t* s, std::uint8_t* d, int w) {
     if constexpr (S == D) {
         std::memcpy(d, s, static_cast<std::size_t>(w) * ls.channels);
     } else if constexpr (D == PixelFormat::GRAY) {
-        for (int x = 0; x < w; ++x) {
+        int x = 0;
+#if defined(__wasm_simd128__)
+        x = packedToGraySimd<ls.channels, ls.r, ls.g, ls.b>(s, d, w);
+#endif
+        for (; x < w; ++x) {
             const std::uint8_t* p = s + x * ls.channels;
             d[x] = color::rgbToGray(p[ls.r], p[ls.g], p[ls.b]);
         }

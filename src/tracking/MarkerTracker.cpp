@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <thirdeye/core/Error.hpp>
 #include <thirdeye/core/Log.hpp>
+#include <thirdeye/input/PixelConversion.hpp>
 #include <thirdeye/markers/Dictionary.hpp>
 #include <thirdeye/tracking/DetectorRegistry.hpp>
 #include <thirdeye/tracking/Pose.hpp>
@@ -110,6 +111,28 @@ const cv::Mat& MarkerTracker::grayOf(const Frame& f, cv::Size size) {
     case PixelFormat::YUYV:
         cv::cvtColor(f.pixels, m_grayBuffer, cv::COLOR_YUV2GRAY_YUY2);
         break;
+#if defined(__wasm_simd128__)
+    // OpenCV's colour-to-grey deinterleaves channels with loads that WASM
+    // SIMD emulates by shuffles (3.2 ms of a 1080p frame in Chromium);
+    // ThirdEye's conversion has a WASM SIMD kernel (src/input/ConvertWasm.hpp)
+    // and gives the same bytes (the input tests compare it with cvtColor).
+    case PixelFormat::BGR:
+    case PixelFormat::RGB:
+    case PixelFormat::BGRA:
+    case PixelFormat::RGBA: {
+        // Pixels only (convertFrame would also copy the frame's metadata,
+        // its ground truth, every frame), of `size` (a hand-made frame may
+        // leave f.size empty).
+        Frame colour;
+        colour.pixels = f.pixels;
+        colour.format = f.format;
+        colour.size = size;
+        m_grayFrame.format = PixelFormat::GRAY;
+        m_grayFrame.pixels.create(size, CV_8UC1);
+        detail::convertRows(colour, m_grayFrame, 0, size.height);
+        return m_grayFrame.pixels;
+    }
+#else
     case PixelFormat::BGR:
         cv::cvtColor(f.pixels, m_grayBuffer, cv::COLOR_BGR2GRAY);
         break;
@@ -122,6 +145,7 @@ const cv::Mat& MarkerTracker::grayOf(const Frame& f, cv::Size size) {
     case PixelFormat::RGBA:
         cv::cvtColor(f.pixels, m_grayBuffer, cv::COLOR_RGBA2GRAY);
         break;
+#endif
     }
     return m_grayBuffer;
 }

@@ -8,6 +8,7 @@
 #include <memory>
 #include <opencv2/aruco.hpp>
 #include <opencv2/aruco/charuco.hpp>
+#include <thirdeye/input/Frame.hpp>
 #include <thirdeye/tracking/MarkerDetector.hpp>
 #include <thirdeye/tracking/PoseFilter.hpp>
 #include <thirdeye/tracking/Tracker.hpp>
@@ -98,6 +99,7 @@ private:
 
     // Buffers reused from frame to frame.
     cv::Mat m_grayBuffer, m_grayView;
+    Frame m_grayFrame; // the WASM SIMD build's colour-to-grey conversion
     std::vector<cv::Point3f> m_obj;
     std::vector<cv::Point2f> m_img, m_projected;
     std::vector<cv::Mat> m_rvecs, m_tvecs;

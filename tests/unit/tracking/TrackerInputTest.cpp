@@ -86,6 +86,25 @@ TEST(TrackerInputTest, EveryPixelFormatGivesTheSameMarker) {
     }
 }
 
+TEST(TrackerInputTest, AColourFrameWithoutSizeIsReadAtItsStorageSize) {
+    // Hand-made frames may leave `size` empty; the colour-to-grey step (its
+    // own kernel in the WASM SIMD build) must still convert every pixel.
+    const cv::Mat g = markerImage();
+    cv::Mat bgr;
+    cv::cvtColor(g, bgr, cv::COLOR_GRAY2BGR);
+    auto t = tracker();
+    const auto ref = t->findMarkers(frameOf(g, PixelFormat::GRAY));
+    ASSERT_EQ(ref.size(), 1u);
+    Frame f = frameOf(bgr, PixelFormat::BGR);
+    f.size = {};
+    t->reset();
+    const auto& m = t->findMarkers(f);
+    ASSERT_EQ(m.size(), 1u);
+    EXPECT_EQ(m[0].id, 77);
+    for (int k = 0; k < 4; ++k)
+        EXPECT_LT(cv::norm(m[0].corners[k] - ref[0].corners[k]), 1e-3);
+}
+
 TEST(TrackerInputTest, EmptyFrameGivesAnEmptyResult) {
     auto t = tracker();
     Frame empty;
