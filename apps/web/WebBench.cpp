@@ -24,7 +24,11 @@ struct Run {
 struct Spec {
     std::vector<BenchCase> cases{BenchCase::Still, BenchCase::Tracking, BenchCase::Streaming};
     std::vector<int> objects{1, 10, 100};
-    int frames = 60, warmup = 5, width = 1280, height = 720;
+    // V8 runs wasm first as baseline code and optimises hot functions while
+    // the page runs: tracking in the first frames took up to 1.5x its steady
+    // time (bench/web/tracking-ratio.mjs, docs/web.md), so warm up longer
+    // than `thirdeye bench` does.
+    int frames = 60, warmup = 30, width = 1280, height = 720;
     std::string pixelFormat; // input.pixelformat; empty: the configuration's
 };
 

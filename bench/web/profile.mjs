@@ -4,15 +4,17 @@
 // --profiling-funcs (otherwise "wasm-function[123]").
 //
 //   node bench/web/profile.mjs --site out/web --variant simd-mt --size 1280x720 \
-//     --under 'Tracker.*::track'
+//     --under 'Tracker.*::track' [--pixelformat gray] [--warmup 60] [--frames 30]
 import { resolve } from 'node:path';
 import { launch, openPage } from '../../tests/web/chromium.mjs';
 import { serve } from '../../tests/web/serve.mjs';
 
-const o = { site: 'out/web', variant: 'simd-mt', size: '1280x720', frames: '30', top: '30' };
+const o = { site: 'out/web', variant: 'simd-mt', size: '1280x720', frames: '30', top: '30',
+  warmup: '60', pixelformat: '' };
 for (let i = 2; i + 1 < process.argv.length; i += 2) o[process.argv[i].replace(/^--/, '')] = process.argv[i + 1];
 const [w, h] = o.size.split('x');
-const spec = `cases=tracking&objects=1&frames=${o.frames}&warmup=5&width=${w}&height=${h}`;
+const spec = `cases=tracking&objects=1&frames=${o.frames}&warmup=${o.warmup}&width=${w}&height=${h}` +
+  (o.pixelformat ? `&pixelformat=${o.pixelformat}` : '');
 
 const server = await serve(resolve(o.site));
 const { browser, close } = await launch();

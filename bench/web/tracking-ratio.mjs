@@ -27,20 +27,23 @@ const usage = `usage: node bench/web/tracking-ratio.mjs [options]
   --sizes LIST      WIDTHxHEIGHT,... (default 1280x720,1920x1080)
   --variants LIST   simd-mt,plain (default both)
   --frames N        measured frames per run (default 30)
-  --warmup N        frames before measuring (default 5)
+  --warmup N        frames before measuring (default 60: V8 optimises the
+                    wasm while the first frames run)
   --objects N       cubes rendered (default 1; tracking does not depend on it)
   --rounds N        repetitions of every configuration (default 3)
   --pixelformat F   input.pixelformat of the synthetic frames (default: the
                     configuration's, bgr; gray is what the page's camera path
                     hands the tracker, read back from the GPU)
+  --js-flags F      V8 flags for Chromium, e.g. '--no-liftoff' (wasm optimised
+                    before the first frame instead of tiered up while it runs)
   --timeout S       seconds a page run may take (default 600)
   --json FILE       also write the results as JSON`;
 
 function parseArgs(argv) {
   const o = {
     site: 'out/web', native: 'build/release/apps/thirdeye/thirdeye',
-    sizes: '1280x720,1920x1080', variants: 'simd-mt,plain', frames: 30, warmup: 5, objects: 1,
-    rounds: 3, timeout: 600, json: null, pixelformat: '',
+    sizes: '1280x720,1920x1080', variants: 'simd-mt,plain', frames: 30, warmup: 60, objects: 1,
+    rounds: 3, timeout: 600, json: null, pixelformat: '', 'js-flags': '',
   };
   for (let i = 0; i < argv.length; ++i) {
     const key = argv[i].replace(/^--/, '');
@@ -155,7 +158,7 @@ async function main() {
   need(join(site, 'bench.html'), 'build the site first (make web), or give --site');
   need(o.native, 'build the native thirdeye first (make build), or give --native');
   const server = await serve(site, { isolate: true });
-  const { browser, close } = await launch();
+  const { browser, close } = await launch({ jsFlags: o['js-flags'] });
   const results = [];
   try {
     for (const size of o.sizes) {

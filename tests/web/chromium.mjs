@@ -10,8 +10,10 @@ export const CHROMIUM = process.env.THIRDEYE_CHROMIUM ?? '/usr/bin/chromium';
 
 // camera: path of a .y4m the fake device plays; grant: whether the camera
 // permission prompt is answered yes (--use-fake-ui-for-media-stream) or the
-// permission is denied through the DevTools protocol.
-export async function launch({ camera = null, grant = true, width = 1280, height = 800 } = {}) {
+// permission is denied through the DevTools protocol. jsFlags: V8's flags
+// (--js-flags), e.g. '--no-liftoff' to run optimised wasm from the start.
+export async function launch({ camera = null, grant = true, width = 1280, height = 800,
+  jsFlags = '' } = {}) {
   const profile = mkdtempSync(join(tmpdir(), 'thirdeye-chromium-'));
   const args = [
     '--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
@@ -21,6 +23,7 @@ export async function launch({ camera = null, grant = true, width = 1280, height
     // Hidden tabs keep their timers and frames (a test hides one on purpose).
     '--disable-background-timer-throttling', '--disable-renderer-backgrounding',
   ];
+  if (jsFlags) args.push(`--js-flags=${jsFlags}`);
   if (camera) {
     args.push('--use-fake-device-for-media-stream', `--use-file-for-fake-video-capture=${camera}`);
     if (grant) args.push('--use-fake-ui-for-media-stream');
