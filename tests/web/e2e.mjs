@@ -297,6 +297,24 @@ const CASES = {
         cmp.worst = Math.max(cmp.worst, c.worst);
       }
       console.log(`# markers: ${truth.markers.length}, worst corner ${cmp.worst.toFixed(3)} px`);
+      // The page's own JavaScript time per camera frame (the upload of the
+      // video to a texture and the frame callback), sampled over frames; on
+      // this machine the GPU is SwiftShader, so it is a software GPU's figure.
+      const js = [];
+      for (let i = 0; i < 20; ++i) {
+        const j = await page.evaluate(() => window.thirdeye.stats().js);
+        if (j) js.push(j);
+        await sleep(100);
+      }
+      if (js.length) {
+        const med = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+        console.log(`# JS per camera frame at ${truth.width}x${truth.height}: median ` +
+          `${med(js.map((j) => j.perCameraFrameMs)).toFixed(3)} ms, max ` +
+          `${Math.max(...js.map((j) => j.perCameraFrameMs)).toFixed(3)} ms (upload median ` +
+          `${med(js.map((j) => j.uploadMs)).toFixed(3)}, frame callback ${med(js.map((j) => j.callbackMs)).toFixed(3)}, ` +
+          `bitmap handler ${med(js.map((j) => j.bitmapMs ?? 0)).toFixed(3)}; ` +
+          `${js.length} samples; upload of the ${js.at(-1).upload ?? 'video'})`);
+      }
       // The picture against the desktop render of the same frame.
       await fitCanvas(page, truth.width, truth.height);
       await sleep(1000);

@@ -152,13 +152,67 @@
     video.playsInline = true;
     await video.play();
     var cam = { video: video, stream: stream, track: null, ended: false, fresh: true, lastTime: -1, jsMs: 0, frames: 0,
-      callbackMs: 0, useFrameCallback: 'requestVideoFrameCallback' in HTMLVideoElement.prototype };
+      callbackMs: 0, bitmapMs: 0, bitmap: null,
+      useFrameCallback: 'requestVideoFrameCallback' in HTMLVideoElement.prototype,
+      useBitmap: typeof createImageBitmap === 'function' };
+    // Each new frame as an ImageBitmap, which the browser delivers later.
+    // Uploading the <video> itself made the page wait while the browser
+    // copied and converted the frame (57 ms a 1280x720 frame on SwiftShader);
+    // uploading the bitmap took 0.2 ms (docs/web.md). The bitmap is made in
+    // a worker from a VideoFrame (which takes no copy) where the browser
+    // has both, one frame at a time; else on the page.
+    var got = function (b) {
+      var t1 = performance.now();
+      if (cam.bitmap) cam.bitmap.close(); // never uploaded: a newer frame came
+      cam.bitmap = b;
+      cam.fresh = true;
+      cam.bitmapMs = performance.now() - t1;
+    };
+    var worker = null, workerReady = false, inFlight = false;
+    if (cam.useBitmap && typeof VideoFrame === 'function' && typeof Worker === 'function') {
+      try {
+        worker = new Worker('frame-worker.js');
+        worker.onmessage = function (e) {
+          if (e.data === 'ready') {
+            workerReady = true;
+            return;
+          }
+          inFlight = false;
+          if (e.data instanceof ImageBitmap) return got(e.data);
+          worker = null; // this browser cannot: make the bitmap on the page
+          cam.fresh = true;
+        };
+        // A worker that does not load (a host without the file) or fails:
+        // the bitmaps are made on the page from the next frame on.
+        worker.onerror = function () {
+          worker = null;
+          inFlight = false;
+        };
+      } catch (e) {
+        worker = null;
+      }
+    }
+    var takeBitmap = function () {
+      if (worker && workerReady) {
+        if (inFlight) return; // the worker is behind: this frame is skipped
+        inFlight = true;
+        var frame = new VideoFrame(video);
+        worker.postMessage(frame, [frame]);
+        return;
+      }
+      createImageBitmap(video, { imageOrientation: 'flipY' }).then(got, function () {
+        cam.useBitmap = false; // this browser cannot: upload the element
+        cam.fresh = true;
+      });
+    };
+    cam.bitmapIn = function () { return !cam.useBitmap ? 'video' : worker && workerReady ? 'bitmap (worker)' : 'bitmap'; };
     if (cam.useFrameCallback) {
       var onFrame = function () {
         var t0 = performance.now();
-        cam.fresh = true;
         cam.frames++;
         video.requestVideoFrameCallback(onFrame);
+        if (cam.useBitmap) takeBitmap();
+        else cam.fresh = true;
         cam.callbackMs = performance.now() - t0;
       };
       video.requestVideoFrameCallback(onFrame);
@@ -209,8 +263,9 @@
   te.stats = function () {
     var s = readJson('_te_web_stats_json') || {};
     var cam = window.Module && Module.teCamera;
-    if (cam) s.js = { perCameraFrameMs: cam.callbackMs + cam.jsMs, uploadMs: cam.jsMs,
-      callbackMs: cam.callbackMs, videoFrames: cam.frames };
+    if (cam) s.js = { perCameraFrameMs: cam.callbackMs + cam.bitmapMs + cam.jsMs, uploadMs: cam.jsMs,
+      callbackMs: cam.callbackMs, bitmapMs: cam.bitmapMs, videoFrames: cam.frames,
+      upload: cam.useFrameCallback ? cam.bitmapIn() : 'video' };
     return s;
   };
   function drawStats() {

@@ -1,8 +1,9 @@
 // The browser camera's side of te::WebCameraSource (src/platform/web/WebCamera.cpp),
 // linked with --js-library. The page (web/thirdeye.js) opens the camera and
-// sets Module.teCamera = {video, track, ended, why, fresh, lastTime, jsMs}; these
-// functions only read the <video> and upload it: no pixel passes through
-// JavaScript (texImage2D takes the element itself).
+// sets Module.teCamera = {video, track, ended, why, fresh, lastTime, jsMs,
+// bitmap}; these functions only read the <video> (or the ImageBitmap the
+// frame callback made of it) and upload it: no pixel passes through
+// JavaScript (texImage2D takes the element or the bitmap itself).
 //
 // Once the track has ended (unplugged, permission revoked, stop()) no frame
 // is taken: Chromium still shows a black frame then (with a frame callback,
@@ -55,17 +56,28 @@ mergeInto(LibraryManager.library, {
     var t0 = performance.now();
     var gl = GLctx;
     gl.bindTexture(gl.TEXTURE_2D, GL.textures[texture]);
-    // Bottom-up rows, as te::Background's blit path keeps its textures.
-    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, true);
+    // The frame callback's ImageBitmap when there is one (made bottom-up
+    // already: WebGL ignores UNPACK_FLIP_Y_WEBGL for bitmaps), else the
+    // element itself, flipped on upload.
+    var source = cam.bitmap || video;
+    cam.bitmap = null;
+    if (source !== video) {
+      w = source.width;
+      h = source.height;
+    } else {
+      // Bottom-up rows, as te::Background's blit path keeps its textures.
+      gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, true);
+    }
     var tex = GL.textures[texture];
     if (tex.teWidth === w && tex.teHeight === h) {
-      gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, gl.RGBA, gl.UNSIGNED_BYTE, video);
+      gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, gl.RGBA, gl.UNSIGNED_BYTE, source);
     } else {
-      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, w, h, 0, gl.RGBA, gl.UNSIGNED_BYTE, video);
+      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, w, h, 0, gl.RGBA, gl.UNSIGNED_BYTE, source);
       tex.teWidth = w;
       tex.teHeight = h;
     }
     gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+    if (source !== video) source.close();
     HEAP32[width >> 2] = w;
     HEAP32[height >> 2] = h;
     cam.jsMs = performance.now() - t0;
