@@ -26,7 +26,7 @@ add_test(NAME web.fixtures
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(web.fixtures PROPERTIES FIXTURES_SETUP te_web_fixtures
   FIXTURES_REQUIRED te_web_node_modules TIMEOUT 300 LABELS web)
-foreach(_case camera denied badset calibration plain pages)
+foreach(_case camera fallbacks denied badset calibration plain pages)
   add_test(NAME web.e2e.${_case}
     COMMAND ${TE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e.mjs --case ${_case}
             --site ${THIRDEYE_WEB_SITE} --thirdeye $<TARGET_FILE:thirdeye>

@@ -196,8 +196,11 @@ const HOOK = () => {
   }
 };
 
+// `before`: a function run in the page before its scripts, after HOOK.
 async function open(browser, path, o = {}) {
-  const r = await openPage(browser, server.url + path, { ...o, beforeLoad: HOOK });
+  const { before, ...rest } = o;
+  const beforeLoad = before ? `(${HOOK})(); (${before})();` : HOOK;
+  const r = await openPage(browser, server.url + path, { ...rest, beforeLoad });
   return r;
 }
 
@@ -369,6 +372,39 @@ const CASES = {
       if (changed > 0.05) throw new Error(`the last frame did not stay: ${(100 * changed).toFixed(1)}% of pixels changed`);
       await page.evaluate(() => window.thirdeye.stats());
       noConsoleErrors(log, [/camera/i]); // the message may also go to console.error
+    } finally { await close(); }
+  },
+
+  // (a2) the camera frame's way to the GPU where the browser lacks a part:
+  // a VideoFrame that cannot be made (the page then makes the bitmaps), no
+  // createImageBitmap (the <video> is uploaded). Each must keep uploading
+  // new frames and find the markers.
+  async fallbacks() {
+    const { browser, close } = await launch({ camera: F('cam.y4m') });
+    const ways = [
+      { want: 'bitmap', before: () => { window.VideoFrame = function () { throw new TypeError('test: no VideoFrame of a <video> here'); }; } },
+      { want: 'video', before: () => { window.createImageBitmap = undefined; } },
+    ];
+    try {
+      for (const w of ways) {
+        const { page, log } = await open(browser, `demo.html?demo=simple${q(['input.mode=camera'])}`, { before: w.before });
+        const r = await waitReady(page);
+        if (r !== 'ready') throw new Error(`${w.want}: thirdeye.ready: ${r}; #error: ${await errorText(page)}`);
+        let cmp;
+        await until(`${w.want}: the ground-truth markers`, async () => {
+          cmp = compareMarkers(await markers(page), truth);
+          return cmp.problems.length === 0;
+        }).catch((e) => { throw new Error(`${e.message}: ${cmp?.problems.join('; ')}`); });
+        const js0 = await page.evaluate(() => window.thirdeye.stats().js);
+        await sleep(2000);
+        const js1 = await page.evaluate(() => window.thirdeye.stats().js);
+        console.log(`# ${w.want}: upload of the ${js1.upload}, ${js1.uploads - js0.uploads} frames uploaded in 2 s, ` +
+          `JS per camera frame ${js1.perCameraFrameMs.toFixed(3)} ms`);
+        if (js1.upload !== w.want) throw new Error(`the page uploads the ${js1.upload}, not the ${w.want}`);
+        if (js1.uploads - js0.uploads < 5) throw new Error(`${w.want}: ${js1.uploads - js0.uploads} camera frames uploaded in 2 s (the picture froze)`);
+        noConsoleErrors(log);
+        await page.close();
+      }
     } finally { await close(); }
   },
 

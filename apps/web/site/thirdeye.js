@@ -195,10 +195,19 @@
     var takeBitmap = function () {
       if (worker && workerReady) {
         if (inFlight) return; // the worker is behind: this frame is skipped
-        inFlight = true;
-        var frame = new VideoFrame(video);
-        worker.postMessage(frame, [frame]);
-        return;
+        var frame = null;
+        try {
+          frame = new VideoFrame(video);
+          worker.postMessage(frame, [frame]);
+          inFlight = true;
+          return;
+        } catch (e) {
+          // This browser cannot wrap or send the frame: a throw here would
+          // otherwise recur every frame and freeze the picture. From now on
+          // the bitmaps are made on the page.
+          if (frame) frame.close();
+          worker = null;
+        }
       }
       createImageBitmap(video, { imageOrientation: 'flipY' }).then(got, function () {
         cam.useBitmap = false; // this browser cannot: upload the element
@@ -264,7 +273,7 @@
     var s = readJson('_te_web_stats_json') || {};
     var cam = window.Module && Module.teCamera;
     if (cam) s.js = { perCameraFrameMs: cam.callbackMs + cam.bitmapMs + cam.jsMs, uploadMs: cam.jsMs,
-      callbackMs: cam.callbackMs, bitmapMs: cam.bitmapMs, videoFrames: cam.frames,
+      callbackMs: cam.callbackMs, bitmapMs: cam.bitmapMs, videoFrames: cam.frames, uploads: cam.uploads || 0,
       upload: cam.useFrameCallback ? cam.bitmapIn() : 'video' };
     return s;
   };

@@ -80,6 +80,7 @@ mergeInto(LibraryManager.library, {
     if (source !== video) source.close();
     HEAP32[width >> 2] = w;
     HEAP32[height >> 2] = h;
+    cam.uploads = (cam.uploads || 0) + 1;
     cam.jsMs = performance.now() - t0;
     return 1;
   },
