@@ -169,6 +169,13 @@
       cam.bitmapMs = performance.now() - t1;
     };
     var worker = null, workerReady = false, inFlight = false;
+    // This browser cannot use the worker: from the next frame on the page
+    // makes the bitmaps itself.
+    var dropWorker = function () {
+      if (worker) worker.terminate();
+      worker = null;
+      inFlight = false;
+    };
     if (cam.useBitmap && typeof VideoFrame === 'function' && typeof Worker === 'function') {
       try {
         worker = new Worker('frame-worker.js');
@@ -179,17 +186,13 @@
           }
           inFlight = false;
           if (e.data instanceof ImageBitmap) return got(e.data);
-          worker = null; // this browser cannot: make the bitmap on the page
+          dropWorker();
           cam.fresh = true;
         };
-        // A worker that does not load (a host without the file) or fails:
-        // the bitmaps are made on the page from the next frame on.
-        worker.onerror = function () {
-          worker = null;
-          inFlight = false;
-        };
+        // A worker that does not load (a host without the file) or fails.
+        worker.onerror = dropWorker;
       } catch (e) {
-        worker = null;
+        dropWorker();
       }
     }
     var takeBitmap = function () {
@@ -202,11 +205,10 @@
           inFlight = true;
           return;
         } catch (e) {
-          // This browser cannot wrap or send the frame: a throw here would
-          // otherwise recur every frame and freeze the picture. From now on
-          // the bitmaps are made on the page.
+          // The frame cannot be wrapped or sent: a throw here would
+          // otherwise recur every frame and freeze the picture.
           if (frame) frame.close();
-          worker = null;
+          dropWorker();
         }
       }
       createImageBitmap(video, { imageOrientation: 'flipY' }).then(got, function () {
